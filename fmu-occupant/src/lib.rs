@@ -1,0 +1,2 @@
+//! occupant FMU.
+pub mod physics;

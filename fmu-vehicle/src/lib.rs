@@ -1,0 +1,2 @@
+//! vehicle FMU.
+pub mod physics;
