@@ -1,0 +1,104 @@
+#!/usr/bin/env bash
+# The project's entry point. Installs what is missing (idempotently), builds, packages, tests.
+#
+#   ./build.sh          install prerequisites, build the FMUs in release mode, package dist/*.fmu,
+#                       validate each with fmpy
+#   ./build.sh test     all of the above, then every test: cargo fmt/clippy/test and the fmpy tests
+#   ./build.sh run      all of the above, then the paper's study (results/)
+set -euo pipefail
+cd "$(dirname "$0")"
+ROOT=$(pwd)
+FMUS=(abs)
+VENV="$ROOT/.venv"
+PY="$VENV/bin/python"
+
+log() { printf '\n==> %s\n' "$*"; }
+
+install_prerequisites() {
+    # Debian packages: libclang for bindgen (the `fmi` crate used by the master), a C toolchain.
+    local missing=()
+    for pkg in libclang-dev clang pkg-config; do
+        dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
+    done
+    if ((${#missing[@]})); then
+        log "installing Debian packages: ${missing[*]}"
+        local sudo=""
+        [[ $(id -u) -ne 0 ]] && sudo="sudo"
+        $sudo apt-get update -qq
+        DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+    fi
+    command -v cargo >/dev/null || { echo "cargo not found: install Rust (rustup) first" >&2; exit 1; }
+    # Python venv with fmpy and pytest, pinned in tests/requirements.txt.
+    if [[ ! -x "$PY" ]]; then
+        log "creating Python venv in .venv"
+        python3 -m venv "$VENV"
+    fi
+    if ! "$PY" -c "import fmpy, pytest, numpy" >/dev/null 2>&1 \
+        || ! cmp -s tests/requirements.txt "$VENV/.requirements.installed"; then
+        log "installing Python packages (tests/requirements.txt)"
+        "$PY" -m pip install -q --disable-pip-version-check -r tests/requirements.txt
+        cp tests/requirements.txt "$VENV/.requirements.installed"
+    fi
+}
+
+build() {
+    log "building FMUs (release)"
+    cargo build --release --locked -p fmu-abs
+    log "checking the generated modelDescription files"
+    cargo run --release --locked -q -p fmu-tools --bin gen-model-descriptions -- --check
+}
+
+package() {
+    mkdir -p dist
+    for id in "${FMUS[@]}"; do
+        local stage="target/fmu-stage/$id"
+        rm -rf "$stage"
+        mkdir -p "$stage/binaries/linux64" "$stage/documentation"
+        cp "modelDescription/$id.xml" "$stage/modelDescription.xml"
+        cp "target/release/lib$id.so" "$stage/binaries/linux64/$id.so"
+        cp "docs/variables-$id.md" "$stage/documentation/variables.md"
+        cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
+        (cd "$stage" && "$PY" - "$ROOT/dist/$id.fmu" <<'PYEOF'
+import os, sys, zipfile
+out = sys.argv[1]
+with zipfile.ZipFile(out + ".tmp", "w", zipfile.ZIP_DEFLATED) as z:
+    for base, dirs, files in os.walk("."):
+        dirs.sort()
+        for f in sorted(files):
+            p = os.path.join(base, f)[2:]
+            z.write(p, p)
+os.replace(out + ".tmp", out)
+PYEOF
+        )
+        echo "packaged dist/$id.fmu"
+    done
+}
+
+validate() {
+    log "fmpy validate"
+    for id in "${FMUS[@]}"; do
+        "$VENV/bin/fmpy" validate "dist/$id.fmu"
+    done
+}
+
+run_tests() {
+    log "cargo fmt --check"
+    cargo fmt --all -- --check
+    log "cargo clippy"
+    cargo clippy --release --locked --workspace --all-targets -- -D warnings
+    log "cargo test"
+    cargo test --release --locked --workspace
+    log "fmpy tests (pytest)"
+    "$PY" -m pytest -q tests
+}
+
+install_prerequisites
+build
+package
+validate
+case "${1:-build}" in
+    build) ;;
+    test) run_tests ;;
+    run) log "the study needs the master (not built yet)"; exit 1 ;;
+    *) echo "usage: ./build.sh [build|test|run]" >&2; exit 2 ;;
+esac
