@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 ROOT=$(pwd)
-FMUS=(abs)
+FMUS=(abs occupant)
 VENV="$ROOT/.venv"
 PY="$VENV/bin/python"
 
@@ -43,7 +43,7 @@ install_prerequisites() {
 
 build() {
     log "building FMUs (release)"
-    cargo build --release --locked -p fmu-abs
+    cargo build --release --locked $(printf -- '-p fmu-%s ' "${FMUS[@]}")
     log "checking the generated modelDescription files"
     cargo run --release --locked -q -p fmu-tools --bin gen-model-descriptions -- --check
 }
