@@ -432,10 +432,15 @@ impl<M: Model> Instance<M> {
         mut put: impl FnMut(usize, f64),
     ) -> CallResult {
         self.check_state(call, allowed::GET)?;
+        let mut reads_calculated = false;
         for &vr in vrs {
-            self.variable(call, vr, ty)?;
+            let var = self.variable(call, vr, ty)?;
+            reads_calculated |= matches!(
+                var.causality,
+                Causality::Output | Causality::CalculatedParameter
+            );
         }
-        if !vrs.is_empty() {
+        if reads_calculated {
             self.refresh_initial_outputs(call)?;
         }
         for (i, &vr) in vrs.iter().enumerate() {
@@ -579,25 +584,32 @@ impl<M: Model> Instance<M> {
 
     pub fn set_fmu_state(&mut self, snap: &Snapshot<M>) -> CallResult {
         self.check_state("fmi2SetFMUstate", allowed::SET_FMU_STATE)?;
-        if snap.state == State::Fatal {
-            return Err(self.error("fmi2SetFMUstate: the FMU state was taken in state Fatal"));
+        if let Err(e) = check_snapshot(snap) {
+            return Err(self.error(&format!("fmi2SetFMUstate: {e}")));
         }
         self.snap = snap.clone();
         Ok(())
     }
 }
 
-/// The serialized form: a header that names the FMU and its GUID, then the snapshot.
+/// The serialized form: a header that names the FMU and its GUID, a checksum of the snapshot,
+/// then the snapshot.
 #[derive(Serialize, Deserialize)]
 #[serde(bound = "", deny_unknown_fields)]
 struct Envelope<M: Model> {
     format: String,
     model_identifier: String,
     guid: String,
+    checksum: String,
     snapshot: Snapshot<M>,
 }
 
-const FORMAT: &str = "fmi2cs-fmu-state-1";
+const FORMAT: &str = "fmi2cs-fmu-state-2";
+
+fn checksum<M: Model>(snap: &Snapshot<M>) -> String {
+    let text = serde_json::to_string(snap).expect("an FMU state is always serializable");
+    crate::xml::fnv128(&text)
+}
 
 /// Serializes an FMU state (JSON with exact float round-trip).
 pub fn serialize_state<M: Model>(snap: &Snapshot<M>) -> Vec<u8> {
@@ -605,9 +617,39 @@ pub fn serialize_state<M: Model>(snap: &Snapshot<M>) -> Vec<u8> {
         format: FORMAT.to_string(),
         model_identifier: M::info().model_identifier.to_string(),
         guid: crate::guid::<M>().to_string(),
+        checksum: checksum(snap),
         snapshot: snap.clone(),
     };
     serde_json::to_vec(&env).expect("an FMU state is always serializable")
+}
+
+/// Checks that a snapshot is one this layer could have taken: a model exists exactly in the
+/// states after initialization, the value arrays fit the table, and the model accepts its own
+/// restored state.
+pub fn check_snapshot<M: Model>(snap: &Snapshot<M>) -> Result<(), String> {
+    let needs_model = matches!(
+        snap.state,
+        State::StepComplete | State::StepFailed | State::Terminated
+    );
+    if snap.state == State::Fatal {
+        return Err("the FMU state was taken in state Fatal".to_string());
+    }
+    if needs_model && snap.model.is_none() {
+        return Err(format!(
+            "the FMU state is in state {} but has no model",
+            snap.state.name()
+        ));
+    }
+    if !snap.io.fits(M::variables().len()) {
+        return Err("the FMU state has the wrong number of variables".to_string());
+    }
+    if !(snap.time.is_finite() && snap.start_time.is_finite()) {
+        return Err("the FMU state has a time that is not finite".to_string());
+    }
+    if let Some(m) = &snap.model {
+        m.check_restored()?;
+    }
+    Ok(())
 }
 
 /// Reads a serialized FMU state; refuses a truncated, foreign or corrupt buffer with a reason.
@@ -629,8 +671,9 @@ pub fn deserialize_state<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> 
             crate::guid::<M>()
         ));
     }
-    if env.snapshot.io.len() != M::variables().len() {
-        return Err("the FMU state has the wrong number of variables".to_string());
+    if env.checksum != checksum(&env.snapshot) {
+        return Err("the FMU state's checksum does not match its content (corrupted)".to_string());
     }
+    check_snapshot(&env.snapshot)?;
     Ok(env.snapshot)
 }

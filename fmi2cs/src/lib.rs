@@ -111,8 +111,8 @@ impl Io {
         self.derivatives[vr] = value;
     }
 
-    pub(crate) fn len(&self) -> usize {
-        self.values.len()
+    pub(crate) fn fits(&self, n: usize) -> bool {
+        self.values.len() == n && self.derivatives.len() == n
     }
 }
 
@@ -135,6 +135,11 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     fn step(&mut self, io: &Io, t: f64, h: f64) -> Result<(), String>;
     /// Writes every output (and calculated parameter) into `io`.
     fn outputs(&self, io: &mut Io);
+    /// Checks a model restored from a serialized FMU state before it is used (for invariants a
+    /// corrupted buffer could break, such as a positive sample period).
+    fn check_restored(&self) -> Result<(), String> {
+        Ok(())
+    }
 }
 
 /// The FMU's GUID: a hash of its generated modelDescription (without the GUID itself), so it

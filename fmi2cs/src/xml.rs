@@ -178,14 +178,19 @@ fn body(info: &ModelInfo, vars: &[Variable], guid: &str) -> String {
     x
 }
 
-/// 128-bit FNV-1a, written as a GUID.
-fn hash_guid(text: &str) -> String {
+/// 128-bit FNV-1a of a text, as 32 hex digits.
+pub fn fnv128(text: &str) -> String {
     let mut h: u128 = 0x6c62272e07bb014262b821756295c58d;
     for b in text.bytes() {
         h ^= b as u128;
         h = h.wrapping_mul(0x0000000001000000000000000000013B);
     }
-    let s = format!("{h:032x}");
+    format!("{h:032x}")
+}
+
+/// 128-bit FNV-1a, written as a GUID.
+fn hash_guid(text: &str) -> String {
+    let s = fnv128(text);
     format!(
         "{{{}-{}-{}-{}-{}}}",
         &s[0..8],

@@ -149,6 +149,16 @@ impl Model for Abs {
         Ok(())
     }
 
+    fn check_restored(&self) -> Result<(), String> {
+        if !(self.period.is_finite() && self.period > 0.0 && self.t0.is_finite()) {
+            return Err(format!(
+                "sample_period = {} in the restored state must be finite and > 0",
+                self.period
+            ));
+        }
+        Controller::new(self.controller.params).map(|_| ())
+    }
+
     fn outputs(&self, io: &mut Io) {
         let c = &self.controller.commands;
         io.set_real(Var::BrakeTorqueFront, c.brake_torque_front);
