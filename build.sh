@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 ROOT=$(pwd)
-FMUS=(abs occupant)
+FMUS=(abs vehicle occupant)
 VENV="$ROOT/.venv"
 PY="$VENV/bin/python"
 

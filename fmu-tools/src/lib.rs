@@ -113,10 +113,12 @@ fn artefacts_of<M: Model>() -> Vec<Artefact> {
 pub fn artefacts() -> Vec<Artefact> {
     let mut all = artefacts_of::<abs::Abs>();
     all.extend(artefacts_of::<occupant::OccupantFmu>());
+    all.extend(artefacts_of::<vehicle::VehicleFmu>());
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let readme = std::fs::read_to_string(root.join("README.md")).unwrap_or_default();
     let readme = fill_readme_section::<abs::Abs>(&readme);
     let readme = fill_readme_section::<occupant::OccupantFmu>(&readme);
+    let readme = fill_readme_section::<vehicle::VehicleFmu>(&readme);
     all.push(Artefact {
         path: "README.md".to_string(),
         content: readme,
