@@ -1,0 +1,401 @@
+//! Loading FMUs and calling them through the FMI 2.0 API.
+//!
+//! The `fmi` crate's importer unzips the FMU, parses its modelDescription and loads the binary
+//! (`fmi-sys` bindings). The `fmi` crate's own Co-Simulation instance hides the component and
+//! offers neither `fmi2SetRealInputDerivatives` nor the FMU-state calls, so this module calls the
+//! loaded binding directly: it is the one place where the master touches raw FMI calls.
+
+use crate::Error;
+use fmi::fmi2::binding as b;
+use fmi::fmi2::import::Fmi2Import;
+use fmi::traits::FmiImport;
+use std::collections::HashMap;
+use std::ffi::{CStr, CString};
+use std::path::{Path, PathBuf};
+
+/// FMI 2.0 base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ty {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    Enumeration,
+}
+
+impl Ty {
+    pub fn name(self) -> &'static str {
+        match self {
+            Ty::Real => "Real",
+            Ty::Integer => "Integer",
+            Ty::Boolean => "Boolean",
+            Ty::String => "String",
+            Ty::Enumeration => "Enumeration",
+        }
+    }
+}
+
+/// What the master needs to know of one variable.
+#[derive(Clone, Debug)]
+pub struct VarInfo {
+    pub name: String,
+    pub vr: u32,
+    /// `parameter`, `input`, `output`, ...
+    pub causality: String,
+    pub ty: Ty,
+    pub unit: Option<String>,
+}
+
+/// A loaded FMU: its description and its binary.
+pub struct Fmu {
+    pub path: PathBuf,
+    pub model_identifier: String,
+    pub guid: String,
+    pub can_interpolate_inputs: bool,
+    pub vars: Vec<VarInfo>,
+    by_name: HashMap<String, usize>,
+    binding: b::Fmi2Binding,
+    resource_uri: CString,
+    // Keeps the unzipped folder alive as long as the binary is loaded.
+    _import: Fmi2Import,
+}
+
+fn causality_name(c: &fmi::fmi2::schema::Causality) -> String {
+    let s = format!("{c:?}");
+    let mut out = String::new();
+    for (i, ch) in s.chars().enumerate() {
+        if i == 0 {
+            out.extend(ch.to_lowercase());
+        } else {
+            out.push(ch);
+        }
+    }
+    out
+}
+
+/// Units and `canInterpolateInputs` are read from the modelDescription directly: the `fmi`
+/// crate's schema does not expose a Real's `unit` attribute.
+fn read_units(xml: &str) -> Result<(HashMap<String, String>, bool), String> {
+    let doc = roxmltree::Document::parse(xml).map_err(|e| e.to_string())?;
+    let mut units = HashMap::new();
+    for sv in doc
+        .descendants()
+        .filter(|n| n.has_tag_name("ScalarVariable"))
+    {
+        if let (Some(name), Some(unit)) = (
+            sv.attribute("name"),
+            sv.children()
+                .find(|c| c.has_tag_name("Real"))
+                .and_then(|r| r.attribute("unit")),
+        ) {
+            units.insert(name.to_string(), unit.to_string());
+        }
+    }
+    let interp = doc
+        .descendants()
+        .find(|n| n.has_tag_name("CoSimulation"))
+        .and_then(|n| n.attribute("canInterpolateInputs"))
+        .is_some_and(|v| v == "true");
+    Ok((units, interp))
+}
+
+impl Fmu {
+    /// Loads an FMU file. Every failure names the file and what is wrong with it.
+    pub fn load(path: &Path) -> Result<Fmu, Error> {
+        let ctx = |what: &str| format!("FMU {}: {what}", path.display());
+        if !path.is_file() {
+            return Err(Error::new(ctx("no such file")));
+        }
+        let import: Fmi2Import = fmi::import::from_path(path)
+            .map_err(|e| Error::new(ctx(&format!("cannot import ({e})"))))?;
+        let md = import.model_description();
+        let cs = md
+            .co_simulation
+            .as_ref()
+            .ok_or_else(|| Error::new(ctx("it does not support Co-Simulation")))?;
+        let xml_path = import.archive_path().join("modelDescription.xml");
+        let xml = std::fs::read_to_string(&xml_path)
+            .map_err(|e| Error::new(ctx(&format!("modelDescription.xml: {e}"))))?;
+        let (units, can_interpolate_inputs) = read_units(&xml)
+            .map_err(|e| Error::new(ctx(&format!("modelDescription.xml does not parse: {e}"))))?;
+        let mut vars = Vec::new();
+        for v in &md.model_variables.variables {
+            use fmi::fmi2::schema::ScalarVariableElement as E;
+            let ty = match v.elem {
+                E::Real(_) => Ty::Real,
+                E::Integer(_) => Ty::Integer,
+                E::Boolean(_) => Ty::Boolean,
+                E::String => Ty::String,
+                E::Enumeration => Ty::Enumeration,
+            };
+            vars.push(VarInfo {
+                name: v.name.clone(),
+                vr: v.value_reference,
+                causality: causality_name(&v.causality),
+                ty,
+                unit: units.get(&v.name).cloned(),
+            });
+        }
+        let by_name = vars
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v.name.clone(), i))
+            .collect();
+        let binding = import.binding(&cs.model_identifier).map_err(|e| {
+            Error::new(ctx(&format!(
+                "cannot load the binary for {} ({e})",
+                cs.model_identifier
+            )))
+        })?;
+        for (name, ok) in [
+            ("fmi2Instantiate", binding.fmi2Instantiate.is_ok()),
+            ("fmi2DoStep", binding.fmi2DoStep.is_ok()),
+            ("fmi2SetReal", binding.fmi2SetReal.is_ok()),
+            ("fmi2GetReal", binding.fmi2GetReal.is_ok()),
+            ("fmi2FreeInstance", binding.fmi2FreeInstance.is_ok()),
+        ] {
+            if !ok {
+                return Err(Error::new(ctx(&format!(
+                    "the binary does not export {name}"
+                ))));
+            }
+        }
+        let resource_uri =
+            CString::new(import.canonical_resource_path_string()).unwrap_or_default();
+        Ok(Fmu {
+            path: path.to_path_buf(),
+            model_identifier: cs.model_identifier.clone(),
+            guid: md.guid.clone(),
+            can_interpolate_inputs,
+            vars,
+            by_name,
+            binding,
+            resource_uri,
+            _import: import,
+        })
+    }
+
+    /// A variable by name.
+    pub fn var(&self, name: &str) -> Option<&VarInfo> {
+        self.by_name.get(name).map(|&i| &self.vars[i])
+    }
+}
+
+/// One instance of a loaded FMU.
+pub struct Instance<'a> {
+    pub fmu: &'a Fmu,
+    pub name: String,
+    c: b::fmi2Component,
+    _callbacks: Box<b::fmi2CallbackFunctions>,
+}
+
+fn status_name(s: b::fmi2Status) -> &'static str {
+    match s {
+        b::fmi2Status_fmi2OK => "fmi2OK",
+        b::fmi2Status_fmi2Warning => "fmi2Warning",
+        b::fmi2Status_fmi2Discard => "fmi2Discard",
+        b::fmi2Status_fmi2Error => "fmi2Error",
+        b::fmi2Status_fmi2Fatal => "fmi2Fatal",
+        b::fmi2Status_fmi2Pending => "fmi2Pending",
+        _ => "unknown status",
+    }
+}
+
+impl<'a> Instance<'a> {
+    /// `fmi2Instantiate` with the `fmi` crate's logger (messages go to the `log` facade).
+    pub fn new(fmu: &'a Fmu, name: &str, logging_on: bool) -> Result<Self, Error> {
+        let callbacks = Box::new(b::fmi2CallbackFunctions {
+            logger: Some(b::logger::callback_logger_handler),
+            allocateMemory: Some(libc_calloc),
+            freeMemory: Some(libc_free),
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        });
+        let cname = CString::new(name)
+            .map_err(|_| Error::new(format!("instance name {name:?} contains NUL")))?;
+        let guid = CString::new(fmu.guid.as_str()).unwrap_or_default();
+        crate::logging::clear_last_error();
+        // SAFETY: arguments are valid C strings and a callback struct that outlives the instance.
+        let c = unsafe {
+            fmu.binding.fmi2Instantiate(
+                cname.as_ptr(),
+                b::fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                fmu.resource_uri.as_ptr(),
+                &*callbacks,
+                0,
+                logging_on as b::fmi2Boolean,
+            )
+        };
+        if c.is_null() {
+            return Err(Error::new(format!(
+                "{name} ({}): fmi2Instantiate failed{}",
+                fmu.path.display(),
+                crate::logging::last_error_suffix()
+            )));
+        }
+        Ok(Instance {
+            fmu,
+            name: name.to_string(),
+            c,
+            _callbacks: callbacks,
+        })
+    }
+
+    fn check(&self, call: &str, s: b::fmi2Status) -> Result<(), Error> {
+        if s == b::fmi2Status_fmi2OK || s == b::fmi2Status_fmi2Warning {
+            Ok(())
+        } else {
+            Err(Error::new(format!(
+                "{}: {call} returned {}{}",
+                self.name,
+                status_name(s),
+                crate::logging::last_error_suffix()
+            )))
+        }
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
+        // SAFETY: `c` is a live component of this binding.
+        let s = unsafe {
+            self.fmu.binding.fmi2SetupExperiment(
+                self.c,
+                0,
+                0.0,
+                start,
+                stop.is_some() as i32,
+                stop.unwrap_or(0.0),
+            )
+        };
+        self.check("fmi2SetupExperiment", s)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), Error> {
+        let s = unsafe { self.fmu.binding.fmi2EnterInitializationMode(self.c) };
+        self.check("fmi2EnterInitializationMode", s)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), Error> {
+        let s = unsafe { self.fmu.binding.fmi2ExitInitializationMode(self.c) };
+        self.check("fmi2ExitInitializationMode", s)
+    }
+
+    pub fn terminate(&mut self) -> Result<(), Error> {
+        let s = unsafe { self.fmu.binding.fmi2Terminate(self.c) };
+        self.check("fmi2Terminate", s)
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
+        assert_eq!(vrs.len(), values.len());
+        let s = unsafe {
+            self.fmu
+                .binding
+                .fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        };
+        self.check("fmi2SetReal", s)
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
+        assert_eq!(vrs.len(), values.len());
+        let s = unsafe {
+            self.fmu
+                .binding
+                .fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+        };
+        self.check("fmi2GetReal", s)
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
+        let s = unsafe {
+            self.fmu
+                .binding
+                .fmi2SetInteger(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        };
+        self.check("fmi2SetInteger", s)
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
+        let s = unsafe {
+            self.fmu
+                .binding
+                .fmi2GetInteger(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+        };
+        self.check("fmi2GetInteger", s)
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
+        let s = unsafe {
+            self.fmu
+                .binding
+                .fmi2SetBoolean(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        };
+        self.check("fmi2SetBoolean", s)
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
+        let s = unsafe {
+            self.fmu
+                .binding
+                .fmi2GetBoolean(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+        };
+        self.check("fmi2GetBoolean", s)
+    }
+
+    /// First-order input derivatives (only for FMUs with `canInterpolateInputs`).
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), Error> {
+        let Ok(_) = self.fmu.binding.fmi2SetRealInputDerivatives else {
+            return Err(Error::new(format!(
+                "{}: the binary does not export fmi2SetRealInputDerivatives",
+                self.name
+            )));
+        };
+        let s = unsafe {
+            self.fmu.binding.fmi2SetRealInputDerivatives(
+                self.c,
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                values.as_ptr(),
+            )
+        };
+        self.check("fmi2SetRealInputDerivatives", s)
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
+        let s = unsafe { self.fmu.binding.fmi2DoStep(self.c, t, h, 1) };
+        self.check("fmi2DoStep", s)
+    }
+}
+
+impl Drop for Instance<'_> {
+    fn drop(&mut self) {
+        // SAFETY: `c` is live and freed exactly once.
+        unsafe { self.fmu.binding.fmi2FreeInstance(self.c) };
+    }
+}
+
+unsafe extern "C" fn libc_calloc(n: usize, size: usize) -> *mut std::os::raw::c_void {
+    // The FMUs of this project never call it (canNotUseMemoryManagementFunctions), but other FMUs
+    // may: zeroed memory from the system allocator, as the standard asks.
+    extern "C" {
+        fn calloc(n: usize, size: usize) -> *mut std::os::raw::c_void;
+    }
+    calloc(n, size)
+}
+
+unsafe extern "C" fn libc_free(p: *mut std::os::raw::c_void) {
+    extern "C" {
+        fn free(p: *mut std::os::raw::c_void);
+    }
+    free(p)
+}
+
+/// The instance name as a C string (for messages).
+pub fn c_name(s: &CStr) -> String {
+    s.to_string_lossy().into_owned()
+}
