@@ -14,6 +14,16 @@ PY="$VENV/bin/python"
 
 log() { printf '\n==> %s\n' "$*"; }
 
+# cargo on the FMU crates with their `export` feature, in a target folder of their own (so that
+# the workspace build, where the feature is off, never overwrites the packaged libraries).
+fmu_cargo() {
+    local cmd=$1; shift
+    local pkgs=() feats=()
+    for id in "${FMUS[@]}"; do pkgs+=(-p "fmu-$id"); feats+=("fmu-$id/export"); done
+    CARGO_TARGET_DIR="$ROOT/target/fmu" cargo "$cmd" --release --locked "${pkgs[@]}" \
+        --features "$(IFS=,; echo "${feats[*]}")" "$@"
+}
+
 install_prerequisites() {
     # Debian packages: libclang for bindgen (the `fmi` crate used by the master), a C toolchain.
     local missing=()
@@ -42,8 +52,10 @@ install_prerequisites() {
 }
 
 build() {
-    log "building FMUs (release)"
-    cargo build --release --locked $(printf -- '-p fmu-%s ' "${FMUS[@]}")
+    log "building FMUs (release, exported fmi2* symbols, in target/fmu)"
+    fmu_cargo build
+    log "building the master (release)"
+    cargo build --release --locked -p crashsim
     log "checking the generated modelDescription files"
     cargo run --release --locked -q -p fmu-tools --bin gen-model-descriptions -- --check
 }
@@ -55,7 +67,7 @@ package() {
         rm -rf "$stage"
         mkdir -p "$stage/binaries/linux64" "$stage/documentation"
         cp "modelDescription/$id.xml" "$stage/modelDescription.xml"
-        cp "target/release/lib$id.so" "$stage/binaries/linux64/$id.so"
+        cp "target/fmu/release/lib$id.so" "$stage/binaries/linux64/$id.so"
         cp "docs/variables-$id.md" "$stage/documentation/variables.md"
         cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
         (cd "$stage" && "$PY" - "$ROOT/dist/$id.fmu" <<'PYEOF'
@@ -74,11 +86,31 @@ PYEOF
     done
 }
 
+package_ssp() {
+    # dist/crash.ssp: the SSD, its parameter sets and the three FMUs under resources/.
+    "$PY" - "$ROOT" <<'PYEOF'
+import os, sys, zipfile
+root = sys.argv[1]
+out = os.path.join(root, "dist", "crash.ssp")
+with zipfile.ZipFile(out + ".tmp", "w", zipfile.ZIP_DEFLATED) as z:
+    z.write(os.path.join(root, "ssp", "SystemStructure.ssd"), "SystemStructure.ssd")
+    res = os.path.join(root, "ssp", "resources")
+    for f in sorted(os.listdir(res)):
+        z.write(os.path.join(res, f), "resources/" + f)
+    for fmu in ("abs", "vehicle", "occupant"):
+        z.write(os.path.join(root, "dist", fmu + ".fmu"), "resources/%s.fmu" % fmu)
+os.replace(out + ".tmp", out)
+PYEOF
+    echo "packaged dist/crash.ssp"
+}
+
 validate() {
     log "fmpy validate"
     for id in "${FMUS[@]}"; do
         "$VENV/bin/fmpy" validate "dist/$id.fmu"
     done
+    log "SSP schema validation (fmpy.ssp.ssd.read_ssd)"
+    "$PY" -c "from fmpy.ssp.ssd import read_ssd; s = read_ssd('dist/crash.ssp'); print('dist/crash.ssp:', len(s.system.elements), 'components,', len(s.system.connections), 'connections')"
 }
 
 run_tests() {
@@ -86,6 +118,7 @@ run_tests() {
     cargo fmt --all -- --check
     log "cargo clippy"
     cargo clippy --release --locked --workspace --all-targets -- -D warnings
+    fmu_cargo clippy --all-targets -- -D warnings
     log "cargo test"
     cargo test --release --locked --workspace
     log "fmpy tests (pytest)"
@@ -95,6 +128,7 @@ run_tests() {
 install_prerequisites
 build
 package
+package_ssp
 validate
 case "${1:-build}" in
     build) ;;

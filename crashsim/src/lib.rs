@@ -4,8 +4,12 @@
 //! an SSP 1.0 System Structure Description, checks every connection, steps the FMUs with a fixed
 //! communication step in a documented Gauss-Seidel order and streams the results to CSV.
 
+pub mod cosim;
 pub mod fmu;
 pub mod logging;
+pub mod scenario;
+pub mod ssd;
+pub mod study;
 
 /// An error with a message that says what failed and why.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,6 +1,8 @@
 //! Generated artefacts of every FMU: the modelDescription.xml and a Markdown table of its
 //! variables, both from the FMU's variable table.
 
+pub mod ssp;
+
 use fmi2cs::{Causality, Model, VarType};
 use std::fmt::Write;
 
@@ -119,10 +121,31 @@ pub fn artefacts() -> Vec<Artefact> {
     let readme = fill_readme_section::<abs::Abs>(&readme);
     let readme = fill_readme_section::<occupant::OccupantFmu>(&readme);
     let readme = fill_readme_section::<vehicle::VehicleFmu>(&readme);
+    let components = study_components();
+    all.push(Artefact {
+        path: "ssp/SystemStructure.ssd".to_string(),
+        content: ssp::ssd(&components, 2.0).expect("the study system is consistent"),
+    });
+    for c in &components {
+        all.push(Artefact {
+            path: format!("ssp/resources/{}.ssv", c.name),
+            content: ssp::ssv(c).expect("the study parameters exist"),
+        });
+    }
     all.push(Artefact {
         path: "README.md".to_string(),
         content: readme,
     });
     all.sort_by(|a, b| a.path.cmp(&b.path));
     all
+}
+
+/// The study's system: the three FMUs and the numerical settings the study binds (the physical
+/// parameters keep the FMUs' defaults; scenarios set the rest).
+pub fn study_components() -> Vec<ssp::Component> {
+    vec![
+        ssp::Component::of::<abs::Abs>("controller", vec![("sample_period", 1e-3)]),
+        ssp::Component::of::<vehicle::VehicleFmu>("vehicle", vec![("internal_step", 1e-5)]),
+        ssp::Component::of::<occupant::OccupantFmu>("occupant", vec![("internal_step", 1e-5)]),
+    ]
 }

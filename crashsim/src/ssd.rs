@@ -1,0 +1,228 @@
+//! Reading an SSP 1.0 system: the `.ssp` archive (or a folder laid out like one), its
+//! `SystemStructure.ssd`, and the parameter sets (`.ssv`) its ParameterBindings name.
+
+use crate::Error;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+/// A parameter value from an `.ssv` (or a scenario).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+/// A component of the system.
+#[derive(Clone, Debug)]
+pub struct Component {
+    pub name: String,
+    /// The FMU file, resolved on disk.
+    pub fmu: PathBuf,
+    /// Connector name → kind (`input`, `output`, `parameter`, ...).
+    pub connectors: Vec<(String, String)>,
+    /// Parameter values bound in the SSD, in binding order.
+    pub parameters: Vec<(String, Value)>,
+}
+
+/// A connection from an output to an input.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Connection {
+    pub start_element: String,
+    pub start_connector: String,
+    pub end_element: String,
+    pub end_connector: String,
+}
+
+/// A parsed system.
+#[derive(Debug)]
+pub struct System {
+    pub name: String,
+    pub components: Vec<Component>,
+    pub connections: Vec<Connection>,
+    pub stop_time: Option<f64>,
+    /// Keeps an extracted `.ssp` alive.
+    _dir: Option<tempfile::TempDir>,
+}
+
+const SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+const SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+
+fn attr<'a>(n: &roxmltree::Node<'a, '_>, name: &str, what: &str) -> Result<&'a str, Error> {
+    n.attribute(name).ok_or_else(|| {
+        Error::new(format!(
+            "{what}: missing attribute {name} (line {})",
+            n.document().text_pos_at(n.range().start).row
+        ))
+    })
+}
+
+/// Parses the `ssv:Parameter` children of a ParameterSet element.
+fn parameter_set(node: roxmltree::Node, what: &str) -> Result<Vec<(String, Value)>, Error> {
+    let mut out = Vec::new();
+    for p in node
+        .descendants()
+        .filter(|n| n.has_tag_name((SSV, "Parameter")))
+    {
+        let name = attr(&p, "name", what)?.to_string();
+        let typed = p
+            .children()
+            .find(|c| c.is_element())
+            .ok_or_else(|| Error::new(format!("{what}: parameter {name} has no value")))?;
+        let raw = attr(&typed, "value", what)?;
+        let bad = |t: &str| {
+            Error::new(format!(
+                "{what}: parameter {name}: {raw:?} is not a valid {t}"
+            ))
+        };
+        let value = match typed.tag_name().name() {
+            "Real" => Value::Real(raw.parse().map_err(|_| bad("Real"))?),
+            "Integer" => Value::Integer(raw.parse().map_err(|_| bad("Integer"))?),
+            "Boolean" => Value::Boolean(match raw {
+                "true" | "1" => true,
+                "false" | "0" => false,
+                _ => return Err(bad("Boolean")),
+            }),
+            other => {
+                return Err(Error::new(format!(
+                    "{what}: parameter {name} has unsupported type {other}"
+                )))
+            }
+        };
+        out.push((name, value));
+    }
+    Ok(out)
+}
+
+impl System {
+    /// Reads a `.ssp` archive or a folder holding `SystemStructure.ssd`.
+    pub fn read(path: &Path) -> Result<System, Error> {
+        if path.is_dir() {
+            return Self::read_dir(path, None);
+        }
+        let file = std::fs::File::open(path)
+            .map_err(|e| Error::new(format!("SSP {}: {e}", path.display())))?;
+        let mut zip = zip::ZipArchive::new(file)
+            .map_err(|e| Error::new(format!("SSP {}: not a zip archive ({e})", path.display())))?;
+        let dir = tempfile::tempdir()?;
+        zip.extract(dir.path())
+            .map_err(|e| Error::new(format!("SSP {}: cannot extract ({e})", path.display())))?;
+        let root = dir.path().to_path_buf();
+        Self::read_dir(&root, Some(dir))
+            .map_err(|e| Error::new(format!("SSP {}: {e}", path.display())))
+    }
+
+    fn read_dir(root: &Path, dir: Option<tempfile::TempDir>) -> Result<System, Error> {
+        let ssd_path = root.join("SystemStructure.ssd");
+        let text = std::fs::read_to_string(&ssd_path)
+            .map_err(|e| Error::new(format!("{}: {e}", ssd_path.display())))?;
+        let doc = roxmltree::Document::parse(&text)
+            .map_err(|e| Error::new(format!("SystemStructure.ssd does not parse: {e}")))?;
+        let top = doc.root_element();
+        if !top.has_tag_name((SSD, "SystemStructureDescription")) {
+            return Err(Error::new(
+                "SystemStructure.ssd: the root is not an SSP 1.0 ssd:SystemStructureDescription",
+            ));
+        }
+        let system = top
+            .children()
+            .find(|n| n.has_tag_name((SSD, "System")))
+            .ok_or_else(|| Error::new("SystemStructure.ssd: no ssd:System"))?;
+        let mut components = Vec::new();
+        for c in system
+            .descendants()
+            .filter(|n| n.has_tag_name((SSD, "Component")))
+        {
+            let name = attr(&c, "name", "ssd:Component")?.to_string();
+            let what = format!("component {name}");
+            let source = attr(&c, "source", &what)?;
+            let mut connectors = Vec::new();
+            for k in c
+                .descendants()
+                .filter(|n| n.has_tag_name((SSD, "Connector")))
+            {
+                connectors.push((
+                    attr(&k, "name", &what)?.to_string(),
+                    attr(&k, "kind", &what)?.to_string(),
+                ));
+            }
+            let mut parameters = Vec::new();
+            for b in c
+                .descendants()
+                .filter(|n| n.has_tag_name((SSD, "ParameterBinding")))
+            {
+                if let Some(src) = b.attribute("source") {
+                    let p = root.join(src);
+                    let t = std::fs::read_to_string(&p)
+                        .map_err(|e| Error::new(format!("{what}: parameter binding {src}: {e}")))?;
+                    let d = roxmltree::Document::parse(&t)
+                        .map_err(|e| Error::new(format!("{what}: {src} does not parse: {e}")))?;
+                    parameters.extend(parameter_set(d.root_element(), &format!("{what}: {src}"))?);
+                }
+                for set in b
+                    .descendants()
+                    .filter(|n| n.has_tag_name((SSV, "ParameterSet")))
+                {
+                    parameters.extend(parameter_set(set, &what)?);
+                }
+            }
+            components.push(Component {
+                name,
+                fmu: root.join(source),
+                connectors,
+                parameters,
+            });
+        }
+        let mut connections = Vec::new();
+        for k in system
+            .descendants()
+            .filter(|n| n.has_tag_name((SSD, "Connection")))
+        {
+            let w = "ssd:Connection";
+            connections.push(Connection {
+                start_element: attr(&k, "startElement", w)?.to_string(),
+                start_connector: attr(&k, "startConnector", w)?.to_string(),
+                end_element: attr(&k, "endElement", w)?.to_string(),
+                end_connector: attr(&k, "endConnector", w)?.to_string(),
+            });
+        }
+        let stop_time = top
+            .children()
+            .find(|n| n.has_tag_name((SSD, "DefaultExperiment")))
+            .and_then(|n| n.attribute("stopTime"))
+            .and_then(|s| s.parse().ok());
+        Ok(System {
+            name: attr(&system, "name", "ssd:System")?.to_string(),
+            components,
+            connections,
+            stop_time,
+            _dir: dir,
+        })
+    }
+
+    /// Replaces the FMU of a component (for example a third-party controller).
+    pub fn replace_fmu(&mut self, component: &str, fmu: &Path) -> Result<(), Error> {
+        let names: Vec<String> = self.components.iter().map(|c| c.name.clone()).collect();
+        let c = self
+            .components
+            .iter_mut()
+            .find(|c| c.name == component)
+            .ok_or_else(|| {
+                Error::new(format!(
+                    "no component {component} in the system (it has {})",
+                    names.join(", ")
+                ))
+            })?;
+        c.fmu = fmu.to_path_buf();
+        Ok(())
+    }
+
+    /// Index of a component by name.
+    pub fn component_index(&self) -> HashMap<&str, usize> {
+        self.components
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (c.name.as_str(), i))
+            .collect()
+    }
+}

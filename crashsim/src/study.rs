@@ -1,0 +1,401 @@
+//! The paper's study: for each scenario, the initial speed that meets the barrier at the impact
+//! speed (root search), the barrier placement, the co-simulation with every output streamed to
+//! CSV, and the peaks of the summary.
+
+use crate::cosim::{self, Overrides, Plan, Settings};
+use crate::scenario::{typed, Scenario};
+use crate::ssd::Value;
+use crate::Error;
+use serde_json::json;
+use std::io::Write;
+use std::path::Path;
+
+/// Where the barrier is when it must not be reached, m.
+pub const FAR_AWAY: f64 = 1e6;
+
+/// What the scenario resolves to.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Resolved {
+    pub v0: f64,
+    pub barrier_distance: f64,
+    /// Speed at the end of the pre-crash phase with that v0 (= the impact speed, to the
+    /// search tolerance).
+    pub impact_speed: f64,
+    pub iterations: u32,
+}
+
+/// The parameter values of a run of `scenario` with initial speed `v0` and the barrier at
+/// `barrier`.
+pub fn overrides(
+    plan: &Plan,
+    scenario: &Scenario,
+    v0: f64,
+    barrier: f64,
+) -> Result<Overrides, Error> {
+    let mut o: Overrides = vec![
+        (
+            "controller".into(),
+            "case".into(),
+            Value::Integer(scenario.case),
+        ),
+        ("vehicle".into(), "v0".into(), Value::Real(v0)),
+        (
+            "vehicle".into(),
+            "barrier_distance".into(),
+            Value::Real(barrier),
+        ),
+    ];
+    for (comp, name, v) in scenario.overrides() {
+        let i = plan
+            .component(&comp)
+            .map_err(|e| Error::new(format!("scenario {}: parameters: {e}", scenario.id)))?;
+        let var = plan.fmus[i].var(&name).ok_or_else(|| {
+            Error::new(format!(
+                "scenario {}: parameters.{comp}.{name}: no such variable",
+                scenario.id
+            ))
+        })?;
+        o.push((
+            comp.clone(),
+            name.clone(),
+            typed(&v, var.ty, &format!("parameters.{comp}.{name}"))?,
+        ));
+    }
+    Ok(o)
+}
+
+/// Speed and rail-tip travel at the end of the pre-crash phase for initial speed `v0`.
+fn precrash(plan: &Plan, scenario: &Scenario, v0: f64) -> Result<(f64, f64), Error> {
+    let cv = plan.column("vehicle", "v")?;
+    let cu = plan.column("vehicle", "rail_tip_travel_upper")?;
+    let cl = plan.column("vehicle", "rail_tip_travel_lower")?;
+    let mut last = (f64::NAN, f64::NAN);
+    let settings = Settings {
+        start: 0.0,
+        stop: scenario.precrash_time,
+        step: scenario.communication_step,
+        input_derivatives: true,
+    };
+    cosim::run(
+        plan,
+        &overrides(plan, scenario, v0, FAR_AWAY)?,
+        settings,
+        &mut |_, row| {
+            last = (row[cv], row[cu].max(row[cl]));
+            Ok(())
+        },
+    )?;
+    Ok(last)
+}
+
+/// Finds the initial speed that gives `impact_speed` after the pre-crash phase (Illinois
+/// regula falsi on a bracket), and the barrier distance at which the first rail then touches.
+pub fn resolve(plan: &Plan, scenario: &Scenario) -> Result<Resolved, Error> {
+    let target = scenario.impact_speed;
+    if scenario.precrash_time == 0.0 {
+        return Ok(Resolved {
+            v0: target,
+            barrier_distance: 0.0,
+            impact_speed: target,
+            iterations: 0,
+        });
+    }
+    let f = |v0: f64| -> Result<(f64, f64), Error> {
+        let (v, tip) = precrash(plan, scenario, v0)?;
+        Ok((v - target, tip))
+    };
+    // The controller can only take speed away: v0 = target is at or below the root, and a
+    // deceleration of 1.5 g over the whole phase is above it.
+    let (mut a, (mut fa, mut tip_a)) = (target, f(target)?);
+    if fa.abs() < 1e-7 {
+        return Ok(Resolved {
+            v0: a,
+            barrier_distance: tip_a,
+            impact_speed: target + fa,
+            iterations: 1,
+        });
+    }
+    let mut b = target + 1.5 * 9.81 * scenario.precrash_time;
+    let (mut fb, mut tip_b) = f(b)?;
+    if !(fa <= 0.0 && fb >= 0.0) {
+        return Err(Error::new(format!(
+            "scenario {}: no initial speed in [{a}, {b}] m/s gives {target} m/s after {} s (speeds {} and {})",
+            scenario.id,
+            scenario.precrash_time,
+            fa + target,
+            fb + target
+        )));
+    }
+    // The ABS relay switches at sample instants, so the impact speed jumps (by about 1e-3 m/s)
+    // where a switching instant moves by one sample: the search narrows the bracket on v0 to
+    // 1e-6 m/s and takes the end that is closer to the target.
+    let mut side = 0;
+    for it in 2..200 {
+        if (b - a).abs() < 1e-6 {
+            let (v0, fv, tip) = if fa.abs() <= fb.abs() {
+                (a, fa, tip_a)
+            } else {
+                (b, fb, tip_b)
+            };
+            return Ok(Resolved {
+                v0,
+                barrier_distance: tip,
+                impact_speed: target + fv,
+                iterations: it,
+            });
+        }
+        let mut c = (a * fb - b * fa) / (fb - fa);
+        if !(c > a && c < b) {
+            c = 0.5 * (a + b);
+        }
+        let (fc, tip_c) = f(c)?;
+        if fc.abs() < 1e-7 {
+            return Ok(Resolved {
+                v0: c,
+                barrier_distance: tip_c,
+                impact_speed: target + fc,
+                iterations: it,
+            });
+        }
+        if (fc < 0.0) == (fa < 0.0) {
+            a = c;
+            fa = fc;
+            tip_a = tip_c;
+            if side == -1 {
+                fb /= 2.0;
+            }
+            side = -1;
+        } else {
+            b = c;
+            fb = fc;
+            tip_b = tip_c;
+            if side == 1 {
+                fa /= 2.0;
+            }
+            side = 1;
+        }
+    }
+    Err(Error::new(format!(
+        "scenario {}: the initial-speed search did not converge",
+        scenario.id
+    )))
+}
+
+/// A peak: its value and the time after impact at which it occurs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Peak {
+    pub value: f64,
+    pub time: f64,
+}
+
+/// The summary quantities: key, component, output, scale (value = scale · output), and
+/// whether the maximum of the absolute value is meant.
+pub const PEAKS: &[(&str, &str, &str, f64)] = &[
+    ("max_crush_m", "vehicle", "crush", 1.0),
+    ("peak_deceleration_g", "vehicle", "a", -1.0 / 9.81),
+    (
+        "max_pitch_deg",
+        "vehicle",
+        "theta",
+        180.0 / std::f64::consts::PI,
+    ),
+    (
+        "max_pitch_acceleration_rad_s2",
+        "vehicle",
+        "theta_ddot",
+        1.0,
+    ),
+    (
+        "max_lower_body_displacement_m",
+        "occupant",
+        "lower_body_displacement",
+        1.0,
+    ),
+    (
+        "max_theta2_deg",
+        "occupant",
+        "theta2",
+        180.0 / std::f64::consts::PI,
+    ),
+    (
+        "max_theta3_deg",
+        "occupant",
+        "theta3",
+        180.0 / std::f64::consts::PI,
+    ),
+    (
+        "max_head_displacement_m",
+        "occupant",
+        "head_displacement",
+        1.0,
+    ),
+];
+
+/// The result of one scenario.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    pub scenario: Scenario,
+    pub resolved: Resolved,
+    /// (key, peak) in [`PEAKS`] order.
+    pub peaks: Vec<(&'static str, Peak)>,
+    /// Largest |energy residual| of the vehicle over the run (fraction of the initial energy).
+    pub energy_residual: f64,
+    /// Lowest vehicle speed after the impact (negative: the car rebounds), m/s.
+    pub rebound_speed: f64,
+}
+
+/// Runs one scenario: resolves it, co-simulates it, streams every output to `csv` (if given).
+pub fn run_scenario(
+    plan: &Plan,
+    scenario: &Scenario,
+    csv: Option<&Path>,
+    step_override: Option<f64>,
+) -> Result<Outcome, Error> {
+    scenario.validate()?;
+    let mut scenario = scenario.clone();
+    if let Some(h) = step_override {
+        scenario.communication_step = h;
+    }
+    let resolved = resolve(plan, &scenario)?;
+    let cols: Vec<(usize, f64)> = PEAKS
+        .iter()
+        .map(|(_, c, o, s)| plan.column(c, o).map(|i| (i, *s)))
+        .collect::<Result<_, _>>()?;
+    let c_res = plan.column("vehicle", "energy_residual")?;
+    let c_v = plan.column("vehicle", "v")?;
+    let t_impact = scenario.precrash_time;
+    let mut peaks = vec![
+        Peak {
+            value: f64::NEG_INFINITY,
+            time: f64::NAN
+        };
+        cols.len()
+    ];
+    let mut residual: f64 = 0.0;
+    let mut rebound = f64::INFINITY;
+    let mut writer = match csv {
+        Some(p) => {
+            let f = std::fs::File::create(p)
+                .map_err(|e| Error::new(format!("{}: {e}", p.display())))?;
+            let mut w = std::io::BufWriter::new(f);
+            writeln!(w, "time,{}", plan.columns().join(","))?;
+            Some(w)
+        }
+        None => None,
+    };
+    let settings = Settings {
+        start: 0.0,
+        stop: scenario.stop_time(),
+        step: scenario.communication_step,
+        input_derivatives: true,
+    };
+    let ov = overrides(plan, &scenario, resolved.v0, resolved.barrier_distance)?;
+    let mut line = String::new();
+    cosim::run(plan, &ov, settings, &mut |t, row| {
+        residual = residual.max(row[c_res].abs());
+        if t >= t_impact - 1e-12 {
+            for (p, &(c, s)) in peaks.iter_mut().zip(&cols) {
+                let v = row[c] * s;
+                if v > p.value {
+                    *p = Peak {
+                        value: v,
+                        time: t - t_impact,
+                    };
+                }
+            }
+            rebound = rebound.min(row[c_v]);
+        }
+        if let Some(w) = writer.as_mut() {
+            use std::fmt::Write as _;
+            line.clear();
+            let _ = write!(line, "{t:?}");
+            for v in row {
+                let _ = write!(line, ",{v:?}");
+            }
+            line.push('\n');
+            w.write_all(line.as_bytes())?;
+        }
+        Ok(())
+    })?;
+    if let Some(mut w) = writer {
+        w.flush()?;
+    }
+    Ok(Outcome {
+        resolved,
+        peaks: PEAKS.iter().map(|p| p.0).zip(peaks).collect(),
+        energy_residual: residual,
+        rebound_speed: rebound,
+        scenario,
+    })
+}
+
+/// The summary of a study as JSON: per scenario id, each peak as `{"value", "time"}` and the
+/// scalars.
+pub fn summary_json(outcomes: &[Outcome]) -> serde_json::Value {
+    let mut m = serde_json::Map::new();
+    for o in outcomes {
+        let mut s = serde_json::Map::new();
+        s.insert("title".into(), json!(o.scenario.title));
+        s.insert("case".into(), json!(o.scenario.case));
+        for (k, p) in &o.peaks {
+            s.insert((*k).into(), json!({"value": p.value, "time": p.time}));
+        }
+        s.insert("v0_m_s".into(), json!(o.resolved.v0));
+        s.insert("impact_speed_m_s".into(), json!(o.resolved.impact_speed));
+        s.insert(
+            "barrier_distance_m".into(),
+            json!(o.resolved.barrier_distance),
+        );
+        s.insert("energy_residual".into(), json!(o.energy_residual));
+        s.insert("rebound_speed_m_s".into(), json!(o.rebound_speed));
+        s.insert(
+            "speed_search_iterations".into(),
+            json!(o.resolved.iterations),
+        );
+        s.insert(
+            "communication_step_s".into(),
+            json!(o.scenario.communication_step),
+        );
+        m.insert(o.scenario.id.clone(), serde_json::Value::Object(s));
+    }
+    serde_json::Value::Object(m)
+}
+
+/// The summary as a Markdown table (value @ time after impact).
+pub fn summary_markdown(outcomes: &[Outcome]) -> String {
+    let mut s = String::new();
+    s.push_str("| scenario | v0 (m/s) | impact (m/s) | max crush (m) | peak decel. (g) | max pitch (deg) | max pitch acc. (rad/s²) | max lower-body disp. (m) | max θ2 (deg) | max θ3 (deg) | max head disp. (m) | energy residual |\n");
+    s.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for o in outcomes {
+        let mut row = format!(
+            "| {} | {:.4} | {:.4} |",
+            o.scenario.title, o.resolved.v0, o.resolved.impact_speed
+        );
+        for (_, p) in &o.peaks {
+            row.push_str(&format!(" {:.4} @ {:.3} s |", p.value, p.time));
+        }
+        row.push_str(&format!(" {:.1e} |\n", o.energy_residual));
+        s.push_str(&row);
+    }
+    s.push_str("\nEach peak is the largest value after the impact, with the time after the impact at which it occurs.\n");
+    s
+}
+
+/// Writes the resolved parameters of a scenario as an SSP parameter set.
+pub fn resolved_ssv(o: &Outcome) -> String {
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="{id}">
+  <ssv:Parameters>
+    <ssv:Parameter name="controller.case"><ssv:Integer value="{case}"/></ssv:Parameter>
+    <ssv:Parameter name="vehicle.v0"><ssv:Real value="{v0:?}" unit="m/s"/></ssv:Parameter>
+    <ssv:Parameter name="vehicle.barrier_distance"><ssv:Real value="{bd:?}" unit="m"/></ssv:Parameter>
+  </ssv:Parameters>
+</ssv:ParameterSet>
+"#,
+        id = o.scenario.id,
+        case = o.scenario.case,
+        v0 = o.resolved.v0,
+        bd = o.resolved.barrier_distance
+    )
+}
