@@ -4,7 +4,8 @@
 #   ./build.sh          install prerequisites, build the FMUs in release mode, package dist/*.fmu,
 #                       validate each with fmpy
 #   ./build.sh test     all of the above, then every test: cargo fmt/clippy/test and the fmpy tests
-#   ./build.sh run      all of the above, then the paper's study (results/)
+#   ./build.sh run      all of the above, then the paper's study: results/*.csv, summary.json,
+#                       summary.md and the figures in results/figures/
 set -euo pipefail
 cd "$(dirname "$0")"
 ROOT=$(pwd)
@@ -104,6 +105,11 @@ PYEOF
     echo "packaged dist/crash.ssp"
 }
 
+package_fixtures() {
+    # Test fixtures (not part of the product): a second, differently written controller FMU.
+    :
+}
+
 validate() {
     log "fmpy validate"
     for id in "${FMUS[@]}"; do
@@ -129,10 +135,16 @@ install_prerequisites
 build
 package
 package_ssp
+package_fixtures
 validate
 case "${1:-build}" in
     build) ;;
     test) run_tests ;;
-    run) log "the study needs the master (not built yet)"; exit 1 ;;
+    run)
+        log "the paper's study: crashsim study --ssp dist/crash.ssp --out results"
+        target/release/crashsim study --ssp dist/crash.ssp --out results
+        log "figures (results/figures)"
+        "$PY" tools/plot_study.py results
+        ;;
     *) echo "usage: ./build.sh [build|test|run]" >&2; exit 2 ;;
 esac
