@@ -105,9 +105,42 @@ PYEOF
     echo "packaged dist/crash.ssp"
 }
 
+# package_fixture PKG ID EXAMPLE: builds the fixture crate PKG (lib ID) with its `export`
+# feature in target/fmu, writes its modelDescription.xml with its EXAMPLE binary
+# (fmi2cs::xml::model_description), packages dist/fixtures/ID.fmu like package() does, validates.
+package_fixture() {
+    local pkg=$1 id=$2 example=$3
+    local stage="target/fmu-stage/fixtures/$id"
+    CARGO_TARGET_DIR="$ROOT/target/fmu" cargo build --release --locked -p "$pkg" --features "$pkg/export"
+    rm -rf "$stage"
+    mkdir -p "$stage/binaries/linux64" "$stage/documentation" dist/fixtures
+    CARGO_TARGET_DIR="$ROOT/target/fmu" cargo run --release --locked -q -p "$pkg" \
+        --features "$pkg/export" --example "$example" -- "$stage/modelDescription.xml"
+    cp "target/fmu/release/lib$id.so" "$stage/binaries/linux64/$id.so"
+    cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
+    (cd "$stage" && "$PY" - "$ROOT/dist/fixtures/$id.fmu" <<'PYEOF'
+import os, sys, zipfile
+out = sys.argv[1]
+with zipfile.ZipFile(out + ".tmp", "w", zipfile.ZIP_DEFLATED) as z:
+    for base, dirs, files in os.walk("."):
+        dirs.sort()
+        for f in sorted(files):
+            p = os.path.join(base, f)[2:]
+            z.write(p, p)
+os.replace(out + ".tmp", out)
+PYEOF
+    )
+    echo "packaged dist/fixtures/$id.fmu"
+    "$VENV/bin/fmpy" validate "dist/fixtures/$id.fmu"
+}
+
 package_fixtures() {
-    # Test fixtures (not part of the product): a second, differently written controller FMU.
-    :
+    # Test fixtures (not part of the product): a second, differently written controller FMU
+    # (tests/test_swap_controller.py), and a variant of it without suspension_force_rear that the
+    # master must refuse. Built one crate at a time so that neither links the other's exports.
+    log "test fixtures: dist/fixtures/pi_controller.fmu, pi_controller_broken.fmu"
+    package_fixture fixture-pi-controller pi_controller write-md
+    package_fixture fixture-pi-controller-broken pi_controller_broken write-md-broken
 }
 
 validate() {

@@ -82,9 +82,20 @@ impl Plan {
             .collect();
 
         let mut problems = Vec::new();
-        // Connectors declared in the SSD must exist in the FMU with that causality.
+        // Connectors declared in the SSD must exist in the FMU with that causality. For an FMU
+        // the user put in place of the SSD's (a third-party controller), only the connectors the
+        // connections use must exist: the others describe the FMU it replaces.
         for (i, c) in system.components.iter().enumerate() {
+            let used = |name: &str| {
+                system.connections.iter().any(|k| {
+                    (k.start_element == c.name && k.start_connector == name)
+                        || (k.end_element == c.name && k.end_connector == name)
+                })
+            };
             for (name, kind) in &c.connectors {
+                if c.replaced && !used(name) {
+                    continue;
+                }
                 match fmus[i].var(name) {
                     None => problems.push(format!(
                         "component {}: connector {name} ({kind}) is not a variable of {}",
@@ -179,11 +190,20 @@ impl Plan {
                 ty: dv.ty,
             });
         }
-        let parameters: Vec<Vec<(String, Value)>> = system
-            .components
-            .iter()
-            .map(|c| c.parameters.clone())
-            .collect();
+        // The SSD's parameter bindings of a replaced FMU apply where it has those parameters.
+        let mut parameters: Vec<Vec<(String, Value)>> = Vec::new();
+        for (i, c) in system.components.iter().enumerate() {
+            let (keep, skip): (Vec<_>, Vec<_>) = c
+                .parameters
+                .iter()
+                .cloned()
+                .partition(|(n, _)| !c.replaced || fmus[i].var(n).is_some());
+            if !skip.is_empty() {
+                let names: Vec<&str> = skip.iter().map(|(n, _)| n.as_str()).collect();
+                log::warn!(target: "crashsim", "component {}: the replacement FMU has no parameter {}: binding skipped", c.name, names.join(", "));
+            }
+            parameters.push(keep);
+        }
         for (i, ps) in parameters.iter().enumerate() {
             for (name, value) in ps {
                 if let Err(e) = check_parameter(&fmus[i], name, value) {

@@ -23,6 +23,9 @@ pub struct Component {
     pub connectors: Vec<(String, String)>,
     /// Parameter values bound in the SSD, in binding order.
     pub parameters: Vec<(String, Value)>,
+    /// The FMU was replaced by the user ([`System::replace_fmu`]): the SSD's connectors and
+    /// parameter bindings were written for another FMU.
+    pub replaced: bool,
 }
 
 /// A connection from an output to an input.
@@ -171,6 +174,7 @@ impl System {
                 fmu: root.join(source),
                 connectors,
                 parameters,
+                replaced: false,
             });
         }
         let mut connections = Vec::new();
@@ -214,6 +218,7 @@ impl System {
                 ))
             })?;
         c.fmu = fmu.to_path_buf();
+        c.replaced = true;
         Ok(())
     }
 

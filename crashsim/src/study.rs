@@ -33,11 +33,6 @@ pub fn overrides(
     barrier: f64,
 ) -> Result<Overrides, Error> {
     let mut o: Overrides = vec![
-        (
-            "controller".into(),
-            "case".into(),
-            Value::Integer(scenario.case),
-        ),
         ("vehicle".into(), "v0".into(), Value::Real(v0)),
         (
             "vehicle".into(),
@@ -45,6 +40,16 @@ pub fn overrides(
             Value::Real(barrier),
         ),
     ];
+    // The case goes to a controller that has a `case` parameter (ours does; a third-party
+    // controller may implement one law only).
+    let ctrl = plan.component("controller")?;
+    if plan.fmus[ctrl].var("case").is_some() {
+        o.push((
+            "controller".into(),
+            "case".into(),
+            Value::Integer(scenario.case),
+        ));
+    }
     for (comp, name, v) in scenario.overrides() {
         let i = plan
             .component(&comp)
