@@ -9,10 +9,12 @@ use crate::instance::{allowed, deserialize_state, serialize_state, Instance, Sna
 use crate::types::*;
 use crate::vars::VarType;
 use crate::{Model, ValueRef};
+use std::cell::Cell;
 use std::collections::HashSet;
 use std::ffi::CStr;
 use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Mutex, OnceLock, RwLock};
 
 /// Addresses of live instances and FMU states, so that a NULL, foreign, or already freed pointer
@@ -30,13 +32,33 @@ fn registry() -> &'static Registry {
     })
 }
 
+/// Counts frees of instances: a pointer found live at generation `g` is still live while no
+/// instance has been freed since.
+static FREES: AtomicU64 = AtomicU64::new(0);
+
+thread_local! {
+    /// The last instance this thread found live, and the free count at that time. Spares the
+    /// registry lock in the common case of a master calling the same few instances in a loop.
+    static LAST_LIVE: Cell<(usize, u64)> = const { Cell::new((0, u64::MAX)) };
+}
+
 fn is_live(c: fmi2Component) -> bool {
-    !c.is_null()
-        && registry()
-            .instances
-            .read()
-            .map(|s| s.contains(&(c as usize)))
-            .unwrap_or(false)
+    if c.is_null() {
+        return false;
+    }
+    let frees = FREES.load(Ordering::Acquire);
+    if LAST_LIVE.with(|l| l.get()) == (c as usize, frees) {
+        return true;
+    }
+    let live = registry()
+        .instances
+        .read()
+        .map(|s| s.contains(&(c as usize)))
+        .unwrap_or(false);
+    if live {
+        LAST_LIVE.with(|l| l.set((c as usize, frees)));
+    }
+    live
 }
 
 /// Calls `f` on the instance behind `c`, catching panics. A bad pointer returns `fmi2Error`
@@ -198,10 +220,20 @@ pub fn free_instance<M: Model>(c: fmi2Component) {
         if c.is_null() {
             return;
         }
+        // When the last instance is gone the set gives its memory back, so that nothing is left
+        // on the heap (reachable only from this library's statics) when a master unloads it.
         let removed = registry()
             .instances
             .write()
-            .map(|mut s| s.remove(&(c as usize)))
+            .map(|mut s| {
+                let removed = s.remove(&(c as usize));
+                // Invalidates every thread's cached "live" answer before the memory goes.
+                FREES.fetch_add(1, Ordering::AcqRel);
+                if s.is_empty() {
+                    s.shrink_to_fit();
+                }
+                removed
+            })
             .unwrap_or(false);
         if removed {
             // SAFETY: it was registered, so it is a Box<Instance<M>> from `instantiate`.
@@ -436,7 +468,13 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
         let removed = registry()
             .states
             .lock()
-            .map(|mut r| r.remove(&(p as usize)))
+            .map(|mut r| {
+                let removed = r.remove(&(p as usize));
+                if r.is_empty() {
+                    r.shrink_to_fit(); // as in free_instance
+                }
+                removed
+            })
             .unwrap_or(false);
         if !removed {
             return inst
@@ -460,7 +498,16 @@ fn state_bytes<M: Model>(
         )));
     }
     // SAFETY: registered, so it is a live Box<Snapshot<M>>.
-    Ok(serialize_state(unsafe { &*(state as *const Snapshot<M>) }))
+    let bytes = serialize_state(unsafe { &*(state as *const Snapshot<M>) });
+    // JSON has no NaN or infinity (serde_json writes them as `null`), so a state holding one
+    // (e.g. taken in Error after the model diverged) would serialize into a buffer that
+    // fmi2DeSerializeFMUstate cannot read. Refuse it here instead of handing out such a buffer.
+    if let Err(e) = deserialize_state::<M>(&bytes) {
+        return Err(inst.error(&format!(
+            "{call}: this FMU state cannot be serialized: it holds a value that is not a finite number (NaN or infinite, e.g. after a failed step) ({e}); fmi2GetFMUstate/fmi2SetFMUstate work for it"
+        )));
+    }
+    Ok(bytes)
 }
 
 /// # Safety

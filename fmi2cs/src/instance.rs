@@ -674,6 +674,15 @@ pub fn deserialize_state<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> 
     if env.checksum != checksum(&env.snapshot) {
         return Err("the FMU state's checksum does not match its content (corrupted)".to_string());
     }
+    // The checksum is over the parsed content, so a corruption that parses to the same content
+    // (e.g. a flipped letter in the name of an optional field that was null, which serde then
+    // ignores) would pass it. The buffer must be exactly what this FMU writes for that content.
+    if serialize_state(&env.snapshot) != bytes {
+        return Err(
+            "the FMU state's bytes differ from what this FMU writes for its content (corrupted)"
+                .to_string(),
+        );
+    }
     check_snapshot(&env.snapshot)?;
     Ok(env.snapshot)
 }

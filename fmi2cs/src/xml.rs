@@ -7,9 +7,8 @@
 use crate::instance::LOG_CATEGORIES;
 use crate::vars::{Causality, Initial, VarType, Variable};
 use crate::{Model, ModelInfo};
-use std::collections::HashMap;
 use std::fmt::Write;
-use std::sync::{Mutex, OnceLock};
+use std::sync::OnceLock;
 
 /// SI base-unit exponents (kg, m, s, rad) of every unit the project's FMUs may use.
 pub const UNITS: &[(&str, [i32; 4])] = &[
@@ -202,15 +201,27 @@ fn hash_guid(text: &str) -> String {
 }
 
 /// The GUID of a model: a hash of its modelDescription without the GUID.
+///
+/// Cached in static slots that hold the text inline, not on the heap: a cache reachable only from
+/// the shared library's statics would be reported as a definite leak once a master unloads the
+/// FMU (dlclose), since nothing could free it.
 pub fn guid_of<M: Model>() -> &'static str {
-    static CACHE: OnceLock<Mutex<HashMap<&'static str, &'static str>>> = OnceLock::new();
+    const GUID_LEN: usize = 38; // "{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}"
+    static SLOTS: [OnceLock<(&'static str, [u8; GUID_LEN])>; 16] = [const { OnceLock::new() }; 16];
     let info = M::info();
-    let mut map = CACHE
-        .get_or_init(Default::default)
-        .lock()
-        .expect("guid cache");
-    map.entry(info.model_identifier)
-        .or_insert_with(|| Box::leak(hash_guid(&body(info, M::variables(), "")).into_boxed_str()))
+    let compute = || {
+        let g = hash_guid(&body(info, M::variables(), ""));
+        let mut text = [0u8; GUID_LEN];
+        text.copy_from_slice(g.as_bytes());
+        (info.model_identifier, text)
+    };
+    for slot in &SLOTS {
+        let (id, text) = slot.get_or_init(compute);
+        if *id == info.model_identifier {
+            return std::str::from_utf8(text).expect("a GUID is ASCII");
+        }
+    }
+    panic!("more than {} models in one binary", SLOTS.len())
 }
 
 /// The complete modelDescription.xml of a model.

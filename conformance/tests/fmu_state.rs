@@ -1,0 +1,330 @@
+//! Part 4: FMU state: get / set and serialize / deserialize give bit-identical continuations; bad
+//! buffers (truncated at every length, another FMU's, random, bit-flipped) are refused with
+//! fmi2Error and are never read past their end (each buffer ends at a PROT_NONE guard page, so
+//! an out-of-bounds read would crash the test).
+
+use conformance::*;
+
+const T1: usize = 40;
+const T2: usize = 120;
+
+/// Steps `inst` from step `k0` to `k1` with the deterministic inputs; the outputs after each step.
+fn run(inst: &mut Inst, k0: usize, k1: usize) -> Vec<Vec<u64>> {
+    (k0..k1)
+        .map(|k| {
+            inst.drive_inputs(k);
+            inst.step_ok(inst.md().step_size);
+            inst.outputs_bits()
+        })
+        .collect()
+}
+
+#[test]
+fn get_set_state_replays_bit_identically() {
+    for id in FMU_IDS {
+        let fmu = fmu(id);
+        let mut inst = Inst::new(fmu, "replay");
+        inst.init();
+        run(&mut inst, 0, T1);
+        let (st, mut s) = inst.get_state();
+        assert_eq!(st, OK);
+        let t1 = inst.t;
+        let first = run(&mut inst, T1, T2);
+        assert_eq!(inst.set_state(s), OK, "{}", inst.log.text());
+        inst.t = t1;
+        let second = run(&mut inst, T1, T2);
+        assert_eq!(first, second, "{id}: the replay from the FMU state differs");
+        // And a third time, after fmi2GetFMUstate overwrote the state in place at t2 and back.
+        let (st, s2) = {
+            let mut s2 = s;
+            (unsafe { (fmu.f.get_fmu_state)(inst.c, &mut s2) }, s2)
+        };
+        assert_eq!(
+            (st, s2),
+            (OK, s),
+            "{id}: in-place update must keep the pointer"
+        );
+        assert_eq!(inst.free_state(&mut s), OK);
+        assert!(inst.log.records().is_empty(), "{}", inst.log.text());
+    }
+}
+
+#[test]
+fn serialized_state_continues_bit_identically_in_a_fresh_instance() {
+    for id in FMU_IDS {
+        let fmu = fmu(id);
+        let mut a = Inst::new(fmu, "source");
+        a.init();
+        run(&mut a, 0, T1);
+        let (st, mut s) = a.get_state();
+        assert_eq!(st, OK);
+        let (st, bytes) = a.serialize(s);
+        assert_eq!(st, OK);
+        let t1 = a.t;
+        let expected = run(&mut a, T1, T2);
+        // A fresh instance, only instantiated: deserialize, set, continue.
+        let mut b = Inst::new(fmu, "fresh");
+        let (st, mut s2) = b.deserialize(&bytes);
+        assert_eq!(st, OK, "{}", b.log.text());
+        assert_eq!(b.set_state(s2), OK, "{}", b.log.text());
+        assert_eq!(b.machine_state().as_deref(), Some("StepComplete"));
+        b.t = t1;
+        let got = run(&mut b, T1, T2);
+        assert_eq!(
+            expected, got,
+            "{id}: continuation after deserialization differs"
+        );
+        // Serializing the restored state gives the same bytes.
+        let (st, again) = b.serialize(s2);
+        assert_eq!((st, &again), (OK, &bytes));
+        assert_eq!(a.free_state(&mut s), OK);
+        assert_eq!(b.free_state(&mut s2), OK);
+        assert!(b.log.records().is_empty(), "{}", b.log.text());
+    }
+}
+
+/// A read-only mapping whose last byte is followed by a PROT_NONE page.
+struct Guarded {
+    base: *mut u8,
+    len: usize,
+    data_pages: usize,
+}
+
+extern "C" {
+    fn mmap(addr: *mut u8, len: usize, prot: i32, flags: i32, fd: i32, off: i64) -> *mut u8;
+    fn mprotect(addr: *mut u8, len: usize, prot: i32) -> i32;
+    fn munmap(addr: *mut u8, len: usize) -> i32;
+}
+const PROT_NONE: i32 = 0;
+const PROT_READ: i32 = 1;
+const PROT_WRITE: i32 = 2;
+const MAP_PRIVATE: i32 = 2;
+const MAP_ANONYMOUS: i32 = 0x20;
+const PAGE: usize = 4096;
+
+impl Guarded {
+    fn new(max: usize) -> Guarded {
+        let data_pages = max.div_ceil(PAGE).max(1);
+        let len = (data_pages + 1) * PAGE;
+        let base = unsafe {
+            mmap(
+                std::ptr::null_mut(),
+                len,
+                PROT_READ | PROT_WRITE,
+                MAP_PRIVATE | MAP_ANONYMOUS,
+                -1,
+                0,
+            )
+        };
+        assert!(!base.is_null() && base as isize != -1, "mmap failed");
+        let rc = unsafe { mprotect(base.add(data_pages * PAGE), PAGE, PROT_NONE) };
+        assert_eq!(rc, 0);
+        Guarded {
+            base,
+            len,
+            data_pages,
+        }
+    }
+    /// Copies `bytes` so that they end right at the guard page; returns their address.
+    fn place(&self, bytes: &[u8]) -> *const u8 {
+        assert!(bytes.len() <= self.data_pages * PAGE);
+        unsafe {
+            let end = self.base.add(self.data_pages * PAGE);
+            let p = end.sub(bytes.len());
+            std::ptr::copy_nonoverlapping(bytes.as_ptr(), p, bytes.len());
+            p
+        }
+    }
+}
+
+impl Drop for Guarded {
+    fn drop(&mut self) {
+        unsafe { munmap(self.base, self.len) };
+    }
+}
+
+fn deserialize_guarded(inst: &Inst, g: &Guarded, bytes: &[u8]) -> (i32, FmuState) {
+    let p = g.place(bytes);
+    let mut s: FmuState = std::ptr::null_mut();
+    let st = unsafe { (inst.f().deserialize_fmu_state)(inst.c, p.cast(), bytes.len(), &mut s) };
+    (st, s)
+}
+
+struct XorShift(u64);
+impl XorShift {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+}
+
+#[test]
+fn bad_serialized_buffers_are_refused_without_reading_out_of_bounds() {
+    let mut serialized = Vec::new();
+    for id in FMU_IDS {
+        let mut a = reach(fmu(id), "src", Reach::StepComplete);
+        run(&mut a, 1, 10);
+        serialized.push(a.snapshot().unwrap());
+    }
+    for (i, id) in FMU_IDS.iter().enumerate() {
+        let fmu = fmu(id);
+        let inst = reach(fmu, "victim", Reach::StepComplete);
+        let good = &serialized[i];
+        let g = Guarded::new(good.len().max(4096) + 1);
+        // The good buffer at the guard page works.
+        let (st, mut s) = deserialize_guarded(&inst, &g, good);
+        assert_eq!(st, OK, "{}", inst.log.text());
+        assert_eq!(inst.free_state(&mut s), OK);
+        // Truncated at every length (0 is an empty buffer).
+        for n in 0..good.len() {
+            let (st, s) = deserialize_guarded(&inst, &g, &good[..n]);
+            assert_eq!(
+                (st, s.is_null()),
+                (ERROR, true),
+                "{id}: truncated to {n} accepted"
+            );
+        }
+        let r = inst
+            .log
+            .find(&["fmi2DeSerializeFMUstate: not a serialized FMU state of this FMU"]);
+        assert!(r.is_some(), "{id}: {}", inst.log.text());
+        let msgs = inst.log.take();
+        assert_eq!(
+            msgs.len(),
+            good.len(),
+            "{id}: one logged reason per refusal"
+        );
+        if std::env::var_os("CONFORMANCE_PRINT").is_some() {
+            println!(
+                "ROW\t{id}\tfmi2DeSerializeFMUstate(truncated)\tfmi2Error\t{}",
+                msgs[msgs.len() / 2].message
+            );
+        }
+        // Another FMU's buffers.
+        for (j, other) in FMU_IDS.iter().enumerate().filter(|(j, _)| *j != i) {
+            let (st, s) = deserialize_guarded(&inst, &g, &serialized[j]);
+            assert_eq!(
+                (st, s.is_null()),
+                (ERROR, true),
+                "{id}: {other}'s state accepted"
+            );
+            let r = inst.log.take().pop().unwrap();
+            assert!(r.message.starts_with("fmi2DeSerializeFMUstate: "), "{r}");
+            if std::env::var_os("CONFORMANCE_PRINT").is_some() {
+                println!(
+                    "ROW\t{id}\tfmi2DeSerializeFMUstate({other}'s state)\tfmi2Error\t{}",
+                    r.message
+                );
+            }
+        }
+        // Random buffers and single bit flips of the good one.
+        let mut rng = XorShift(0x9E37_79B9_7F4A_7C15 ^ (i as u64 + 1));
+        for _ in 0..300 {
+            let n = (rng.next() % (good.len() as u64 + 64)) as usize;
+            let mut b: Vec<u8> = (0..n).map(|_| rng.next() as u8).collect();
+            if n > 1 && rng.next() & 1 == 0 {
+                b[0] = b'{'; // looks like JSON
+            }
+            let (st, s) = deserialize_guarded(&inst, &g, &b[..n.min(g.data_pages * PAGE)]);
+            assert_eq!(
+                (st, s.is_null()),
+                (ERROR, true),
+                "{id}: random buffer accepted"
+            );
+        }
+        for _ in 0..300 {
+            let mut b = good.clone();
+            let pos = (rng.next() % b.len() as u64) as usize;
+            b[pos] ^= 1 << (rng.next() % 8);
+            let (st, s) = deserialize_guarded(&inst, &g, &b);
+            assert_eq!(
+                (st, s.is_null()),
+                (ERROR, true),
+                "{id}: bit flip at {pos} accepted: {}",
+                String::from_utf8_lossy(&b)
+            );
+        }
+        let msgs = inst.log.take();
+        assert_eq!(msgs.len(), 600);
+        assert!(msgs
+            .iter()
+            .all(|r| r.status == ERROR && r.message.starts_with("fmi2DeSerializeFMUstate: ")));
+        if std::env::var_os("CONFORMANCE_PRINT").is_some() {
+            let corrupt = msgs
+                .iter()
+                .find(|r| r.message.contains("checksum"))
+                .map(|r| r.message.clone())
+                .unwrap_or_default();
+            println!("ROW\t{id}\tfmi2DeSerializeFMUstate(bit flip)\tfmi2Error\t{corrupt}");
+            println!(
+                "ROW\t{id}\tfmi2DeSerializeFMUstate(random bytes)\tfmi2Error\t{}",
+                msgs[0].message
+            );
+        }
+        // The instance still works.
+        let mut inst = inst;
+        inst.step_ok(fmu.md.step_size);
+    }
+}
+
+/// A state that holds NaN (vehicle after its state diverged, in Error) cannot be written as
+/// JSON: serialization is refused with a reason instead of producing an unreadable buffer
+/// (fmi2cs bug found by the state matrix, fixed), while get/set in memory still work.
+#[test]
+fn a_state_holding_nan_is_refused_by_serialization_but_restorable_in_memory() {
+    let fmu = fmu("vehicle");
+    let mut inst = reach(fmu, "nan", Reach::Error);
+    let (st, mut s) = inst.get_state();
+    assert_eq!(st, OK);
+    let (st, bytes) = inst.serialize(s);
+    let r = expect_refused(&inst, st, ERROR, &["fmi2SerializedFMUstateSize: this FMU state cannot be serialized: it holds a value that is not a finite number"]);
+    assert!(bytes.is_empty());
+    if std::env::var_os("CONFORMANCE_PRINT").is_some() {
+        println!(
+            "ROW\tvehicle\tfmi2SerializedFMUstateSize(state holding NaN)\tfmi2Error\t{}",
+            r.message
+        );
+    }
+    inst.log.clear();
+    let mut buf = vec![0u8; 100_000];
+    let st = unsafe { (fmu.f.serialize_fmu_state)(inst.c, s, buf.as_mut_ptr().cast(), buf.len()) };
+    expect_refused(
+        &inst,
+        st,
+        ERROR,
+        &["fmi2SerializeFMUstate: this FMU state cannot be serialized"],
+    );
+    assert!(buf.iter().all(|b| *b == 0));
+    assert_eq!(inst.reset(), OK);
+    assert_eq!(inst.set_state(s), OK);
+    assert_eq!(inst.machine_state().as_deref(), Some("Error"));
+    assert_eq!(inst.free_state(&mut s), OK);
+}
+
+/// Regression (found by the bit-flip test): flipping one bit in the name of an optional field
+/// whose value is null ("contact_x" -> "contagt_x" in the vehicle's state) parsed to the same
+/// content, so the content checksum matched and the corrupted buffer was accepted. fmi2cs now
+/// requires the buffer to be byte-identical to what it writes for the parsed content.
+#[test]
+fn regression_bit_flip_in_an_ignored_field_name_is_refused() {
+    let fmu = fmu("vehicle");
+    let inst = reach(fmu, "flip", Reach::StepComplete);
+    let good = inst.snapshot().unwrap();
+    let text = String::from_utf8(good.clone()).unwrap();
+    assert!(
+        text.contains("\"contact_x\":null"),
+        "the vehicle state layout changed: {text}"
+    );
+    let bad = text
+        .replacen("\"contact_x\":null", "\"contagt_x\":null", 1)
+        .into_bytes();
+    assert_eq!(bad.len(), good.len());
+    let (st, s) = inst.deserialize(&bad);
+    let r = expect_refused(&inst, st, ERROR, &["fmi2DeSerializeFMUstate: the FMU state's bytes differ from what this FMU writes for its content (corrupted)"]);
+    assert!(s.is_null());
+    if std::env::var_os("CONFORMANCE_PRINT").is_some() {
+        println!("ROW\tvehicle\tfmi2DeSerializeFMUstate(flipped bit in an ignored field name)\tfmi2Error\t{}", r.message);
+    }
+}

@@ -1,0 +1,60 @@
+//! Part 5a: Many instances: instantiate / setup / initialize / step / free cycles must not grow the
+//! resident memory. This is the only test in its binary, so no other test's allocations disturb
+//! the measurement.
+//!
+//! Tolerance: after a warm-up of 500 cycles (allocator arenas, the FMU's lazily built GUID and
+//! registry), the resident set may grow by less than 2 MiB over the measured cycles. A leak of a
+//! single instance per cycle would be ~10k x the instance size (abs: > 1 KiB => > 10 MiB).
+
+use conformance::*;
+
+fn cycle(fmu: &'static Fmu, k: usize, steps: usize) {
+    let mut inst = Inst::new(fmu, "cycle");
+    inst.init();
+    for j in 0..steps {
+        inst.drive_inputs(k + j);
+        inst.step_ok(fmu.md.step_size);
+    }
+    // An FMU state too, allocated and freed each cycle.
+    let (st, mut s) = inst.get_state();
+    assert_eq!(st, OK);
+    assert_eq!(inst.free_state(&mut s), OK);
+    assert_eq!(inst.terminate(), OK);
+    inst.free();
+}
+
+fn measure(id: &str, warmup: usize, cycles: usize, steps: usize) -> i64 {
+    let fmu = fmu(id);
+    for k in 0..warmup {
+        cycle(fmu, k, steps);
+    }
+    let before = rss_bytes();
+    let t0 = std::time::Instant::now();
+    for k in 0..cycles {
+        cycle(fmu, k, steps);
+    }
+    let after = rss_bytes();
+    let growth = after as i64 - before as i64;
+    eprintln!(
+        "{id}: {cycles} cycles ({steps} steps each) in {:.2} s; RSS {:.2} MiB -> {:.2} MiB, growth {:+.1} KiB",
+        t0.elapsed().as_secs_f64(),
+        before as f64 / 1048576.0,
+        after as f64 / 1048576.0,
+        growth as f64 / 1024.0
+    );
+    growth
+}
+
+#[test]
+fn ten_thousand_instance_cycles_do_not_grow_resident_memory() {
+    const TOLERANCE: i64 = 2 * 1024 * 1024;
+    let abs = measure("abs", 500, 10_000, 5);
+    let vehicle = measure("vehicle", 100, 1_000, 2);
+    let occupant = measure("occupant", 100, 1_000, 2);
+    for (id, g) in [("abs", abs), ("vehicle", vehicle), ("occupant", occupant)] {
+        assert!(
+            g < TOLERANCE,
+            "{id}: resident memory grew by {g} bytes (tolerance {TOLERANCE})"
+        );
+    }
+}

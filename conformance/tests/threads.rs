@@ -1,0 +1,60 @@
+//! Part 5b: Instances on many threads: 8 threads, each running its own vehicle instances for 0.2 s
+//! (plus an abs and an occupant instance), give results bit-identical to the same runs done
+//! one after the other on one thread.
+
+use conformance::*;
+
+const THREADS: usize = 8;
+
+/// One run of `id` over `seconds` with the deterministic inputs, shifted by `seed` steps so that
+/// the threads do not all compute the same thing; the outputs after every step.
+fn run(id: &str, seed: usize, seconds: f64) -> Vec<Vec<u64>> {
+    let fmu = fmu(id);
+    let mut inst = Inst::new(fmu, &format!("{id}-{seed}"));
+    inst.init();
+    let n = (seconds / fmu.md.step_size).round() as usize;
+    let mut out = Vec::with_capacity(n);
+    for k in 0..n {
+        inst.drive_inputs(k + 17 * seed);
+        inst.step_ok(fmu.md.step_size);
+        out.push(inst.outputs_bits());
+    }
+    assert!(inst.log.records().is_empty(), "{}", inst.log.text());
+    out
+}
+
+fn job(seed: usize) -> Vec<Vec<Vec<u64>>> {
+    vec![
+        run("vehicle", seed, 0.2),
+        run("vehicle", seed + 100, 0.2),
+        run("abs", seed, 0.2),
+        run("occupant", seed, 0.05),
+    ]
+}
+
+#[test]
+fn eight_threads_match_a_serial_run_bit_for_bit() {
+    let t0 = std::time::Instant::now();
+    let serial: Vec<_> = (0..THREADS).map(job).collect();
+    let t_serial = t0.elapsed();
+    let t0 = std::time::Instant::now();
+    let parallel: Vec<_> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..THREADS).map(|i| s.spawn(move || job(i))).collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("thread panicked"))
+            .collect()
+    });
+    let t_parallel = t0.elapsed();
+    for (i, (a, b)) in serial.iter().zip(&parallel).enumerate() {
+        assert_eq!(a, b, "thread {i} differs from the serial run");
+    }
+    // Different seeds really computed different things (the comparison is not vacuous).
+    assert_ne!(serial[0][0], serial[1][0]);
+    let steps: usize = serial.iter().flatten().map(|r| r.len()).sum();
+    eprintln!(
+        "{THREADS} threads x (2 vehicle 0.2 s + abs 0.2 s + occupant 0.05 s) = {steps} steps: serial {:.2} s, parallel {:.2} s, bit-identical",
+        t_serial.as_secs_f64(),
+        t_parallel.as_secs_f64()
+    );
+}
