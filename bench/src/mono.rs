@@ -419,26 +419,17 @@ fn counted(
     m.run(o, s, sink)
 }
 
-/// `crashsim::study::resolve` over any master (same search, same tolerances).
+/// `crashsim::study::resolve` over any master (the same search function).
 pub fn resolve(
     m: &dyn Master,
     plan: &Plan,
     scenario: &Scenario,
     work: &mut Work,
 ) -> Result<Resolved, Error> {
-    let target = scenario.impact_speed;
-    if scenario.precrash_time == 0.0 {
-        return Ok(Resolved {
-            v0: target,
-            barrier_distance: 0.0,
-            impact_speed: target,
-            iterations: 0,
-        });
-    }
     let cv = plan.column("vehicle", "v")?;
     let cu = plan.column("vehicle", "rail_tip_travel_upper")?;
     let cl = plan.column("vehicle", "rail_tip_travel_lower")?;
-    let mut f = |v0: f64| -> Result<(f64, f64), Error> {
+    study::search_initial_speed(scenario, |v0| {
         let mut last = (f64::NAN, f64::NAN);
         let settings = Settings {
             start: 0.0,
@@ -456,72 +447,8 @@ pub fn resolve(
                 Ok(())
             },
         )?;
-        Ok((last.0 - target, last.1))
-    };
-    let (mut a, (mut fa, mut tip_a)) = (target, f(target)?);
-    if fa.abs() < 1e-7 {
-        return Ok(Resolved {
-            v0: a,
-            barrier_distance: tip_a,
-            impact_speed: target + fa,
-            iterations: 1,
-        });
-    }
-    let mut b = target + 1.5 * 9.81 * scenario.precrash_time;
-    let (mut fb, mut tip_b) = f(b)?;
-    if !(fa <= 0.0 && fb >= 0.0) {
-        return Err(Error::new(format!("scenario {}: no bracket", scenario.id)));
-    }
-    let mut side = 0;
-    for it in 2..200 {
-        if (b - a).abs() < 1e-6 {
-            let (v0, fv, tip) = if fa.abs() <= fb.abs() {
-                (a, fa, tip_a)
-            } else {
-                (b, fb, tip_b)
-            };
-            return Ok(Resolved {
-                v0,
-                barrier_distance: tip,
-                impact_speed: target + fv,
-                iterations: it,
-            });
-        }
-        let mut c = (a * fb - b * fa) / (fb - fa);
-        if !(c > a && c < b) {
-            c = 0.5 * (a + b);
-        }
-        let (fc, tip_c) = f(c)?;
-        if fc.abs() < 1e-7 {
-            return Ok(Resolved {
-                v0: c,
-                barrier_distance: tip_c,
-                impact_speed: target + fc,
-                iterations: it,
-            });
-        }
-        if (fc < 0.0) == (fa < 0.0) {
-            a = c;
-            fa = fc;
-            tip_a = tip_c;
-            if side == -1 {
-                fb /= 2.0;
-            }
-            side = -1;
-        } else {
-            b = c;
-            fb = fc;
-            tip_b = tip_c;
-            if side == 1 {
-                fa /= 2.0;
-            }
-            side = 1;
-        }
-    }
-    Err(Error::new(format!(
-        "scenario {}: the initial-speed search did not converge",
-        scenario.id
-    )))
+        Ok(last)
+    })
 }
 
 /// `crashsim::study::run_scenario` (without CSV) over any master.

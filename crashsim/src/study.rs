@@ -93,9 +93,19 @@ fn precrash(plan: &Plan, scenario: &Scenario, v0: f64) -> Result<(f64, f64), Err
     Ok(last)
 }
 
-/// Finds the initial speed that gives `impact_speed` after the pre-crash phase (Illinois
-/// regula falsi on a bracket), and the barrier distance at which the first rail then touches.
+/// Finds the initial speed that gives `impact_speed` after the pre-crash phase, and the barrier
+/// distance at which the first rail then touches, with the co-simulation of `plan`.
 pub fn resolve(plan: &Plan, scenario: &Scenario) -> Result<Resolved, Error> {
+    search_initial_speed(scenario, |v0| precrash(plan, scenario, v0))
+}
+
+/// The initial-speed search of the study (Illinois regula falsi on a bracket), over any way of
+/// running the pre-crash phase: `precrash(v0)` gives the speed and the rail-tip travel at the
+/// end of the phase.
+pub fn search_initial_speed(
+    scenario: &Scenario,
+    mut precrash: impl FnMut(f64) -> Result<(f64, f64), Error>,
+) -> Result<Resolved, Error> {
     let target = scenario.impact_speed;
     if scenario.precrash_time == 0.0 {
         return Ok(Resolved {
@@ -105,8 +115,8 @@ pub fn resolve(plan: &Plan, scenario: &Scenario) -> Result<Resolved, Error> {
             iterations: 0,
         });
     }
-    let f = |v0: f64| -> Result<(f64, f64), Error> {
-        let (v, tip) = precrash(plan, scenario, v0)?;
+    let mut f = |v0: f64| -> Result<(f64, f64), Error> {
+        let (v, tip) = precrash(v0)?;
         Ok((v - target, tip))
     };
     // The controller can only take speed away: v0 = target is at or below the root, and a
