@@ -61,17 +61,9 @@ build() {
     cargo run --release --locked -q -p fmu-tools --bin gen-model-descriptions -- --check
 }
 
-package() {
-    mkdir -p dist
-    for id in "${FMUS[@]}"; do
-        local stage="target/fmu-stage/$id"
-        rm -rf "$stage"
-        mkdir -p "$stage/binaries/linux64" "$stage/documentation"
-        cp "modelDescription/$id.xml" "$stage/modelDescription.xml"
-        cp "target/fmu/release/lib$id.so" "$stage/binaries/linux64/$id.so"
-        cp "docs/variables-$id.md" "$stage/documentation/variables.md"
-        cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
-        (cd "$stage" && "$PY" - "$ROOT/dist/$id.fmu" <<'PYEOF'
+# zip_folder DIR OUT: zips the content of DIR (sorted, deflated) into OUT, atomically.
+zip_folder() {
+    (cd "$1" && "$PY" - "$2" <<'PYEOF'
 import os, sys, zipfile
 out = sys.argv[1]
 with zipfile.ZipFile(out + ".tmp", "w", zipfile.ZIP_DEFLATED) as z:
@@ -82,7 +74,20 @@ with zipfile.ZipFile(out + ".tmp", "w", zipfile.ZIP_DEFLATED) as z:
             z.write(p, p)
 os.replace(out + ".tmp", out)
 PYEOF
-        )
+    )
+}
+
+package() {
+    mkdir -p dist
+    for id in "${FMUS[@]}"; do
+        local stage="target/fmu-stage/$id"
+        rm -rf "$stage"
+        mkdir -p "$stage/binaries/linux64" "$stage/documentation"
+        cp "modelDescription/$id.xml" "$stage/modelDescription.xml"
+        cp "target/fmu/release/lib$id.so" "$stage/binaries/linux64/$id.so"
+        cp "docs/variables-$id.md" "$stage/documentation/variables.md"
+        cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
+        zip_folder "$stage" "$ROOT/dist/$id.fmu"
         echo "packaged dist/$id.fmu"
     done
 }
@@ -118,18 +123,7 @@ package_fixture() {
         --features "$pkg/export" --example "$example" -- "$stage/modelDescription.xml"
     cp "target/fmu/release/lib$id.so" "$stage/binaries/linux64/$id.so"
     cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
-    (cd "$stage" && "$PY" - "$ROOT/dist/fixtures/$id.fmu" <<'PYEOF'
-import os, sys, zipfile
-out = sys.argv[1]
-with zipfile.ZipFile(out + ".tmp", "w", zipfile.ZIP_DEFLATED) as z:
-    for base, dirs, files in os.walk("."):
-        dirs.sort()
-        for f in sorted(files):
-            p = os.path.join(base, f)[2:]
-            z.write(p, p)
-os.replace(out + ".tmp", out)
-PYEOF
-    )
+    zip_folder "$stage" "$ROOT/dist/fixtures/$id.fmu"
     echo "packaged dist/fixtures/$id.fmu"
     "$VENV/bin/fmpy" validate "dist/fixtures/$id.fmu"
 }
