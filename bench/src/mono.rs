@@ -19,7 +19,7 @@ use abs::Abs;
 use crashsim::cosim::{Overrides, Plan, Settings, Sink};
 use crashsim::scenario::Scenario;
 use crashsim::ssd::{System, Value};
-use crashsim::study::{self, Outcome, Peak, Resolved, FAR_AWAY, PEAKS};
+use crashsim::study::{self, Outcome, Resolved, FAR_AWAY};
 use crashsim::Error;
 use fmi2cs::{Io, Model, Variable};
 use occupant::physics::{Occupant, Outputs as OccOut, VehicleMotion};
@@ -460,50 +460,17 @@ pub fn run_scenario(
 ) -> Result<Outcome, Error> {
     scenario.validate()?;
     let resolved = resolve(m, plan, scenario, work)?;
-    let cols: Vec<(usize, f64)> = PEAKS
-        .iter()
-        .map(|(_, c, o, s)| plan.column(c, o).map(|i| (i, *s)))
-        .collect::<Result<_, _>>()?;
-    let c_res = plan.column("vehicle", "energy_residual")?;
-    let c_v = plan.column("vehicle", "v")?;
-    let t_impact = scenario.precrash_time;
-    let mut peaks = vec![
-        Peak {
-            value: f64::NEG_INFINITY,
-            time: f64::NAN
-        };
-        cols.len()
-    ];
-    let mut residual: f64 = 0.0;
-    let mut rebound = f64::INFINITY;
-    let settings = Settings {
-        start: 0.0,
-        stop: scenario.stop_time(),
-        step: scenario.communication_step,
-        input_derivatives: true,
-    };
+    let mut tracker = study::Tracker::new(plan, scenario)?;
     let ov = study::overrides(plan, scenario, resolved.v0, resolved.barrier_distance)?;
-    counted(m, work, &ov, settings, &mut |t, row| {
-        residual = residual.max(row[c_res].abs());
-        if t >= t_impact - 1e-12 {
-            for (p, &(c, s)) in peaks.iter_mut().zip(&cols) {
-                let v = row[c] * s;
-                if v > p.value {
-                    *p = Peak {
-                        value: v,
-                        time: t - t_impact,
-                    };
-                }
-            }
-            rebound = rebound.min(row[c_v]);
-        }
-        Ok(())
-    })?;
-    Ok(Outcome {
-        resolved,
-        peaks: PEAKS.iter().map(|p| p.0).zip(peaks).collect(),
-        energy_residual: residual,
-        rebound_speed: rebound,
-        scenario: scenario.clone(),
-    })
+    counted(
+        m,
+        work,
+        &ov,
+        study::full_run_settings(scenario),
+        &mut |t, row| {
+            tracker.observe(t, row);
+            Ok(())
+        },
+    )?;
+    Ok(tracker.finish(scenario.clone(), resolved))
 }

@@ -259,6 +259,81 @@ pub struct Outcome {
     pub rebound_speed: f64,
 }
 
+/// Follows a run of a scenario and keeps the summary's quantities: the peaks after the impact,
+/// the largest energy residual, the lowest speed after the impact.
+pub struct Tracker {
+    cols: Vec<(usize, f64)>,
+    c_res: usize,
+    c_v: usize,
+    t_impact: f64,
+    peaks: Vec<Peak>,
+    residual: f64,
+    rebound: f64,
+}
+
+impl Tracker {
+    pub fn new(plan: &Plan, scenario: &Scenario) -> Result<Tracker, Error> {
+        let cols: Vec<(usize, f64)> = PEAKS
+            .iter()
+            .map(|(_, c, o, s)| plan.column(c, o).map(|i| (i, *s)))
+            .collect::<Result<_, _>>()?;
+        let peaks = vec![
+            Peak {
+                value: f64::NEG_INFINITY,
+                time: f64::NAN
+            };
+            cols.len()
+        ];
+        Ok(Tracker {
+            cols,
+            c_res: plan.column("vehicle", "energy_residual")?,
+            c_v: plan.column("vehicle", "v")?,
+            t_impact: scenario.precrash_time,
+            peaks,
+            residual: 0.0,
+            rebound: f64::INFINITY,
+        })
+    }
+
+    /// One communication point.
+    pub fn observe(&mut self, t: f64, row: &[f64]) {
+        self.residual = self.residual.max(row[self.c_res].abs());
+        if t >= self.t_impact - 1e-12 {
+            for (p, &(c, s)) in self.peaks.iter_mut().zip(&self.cols) {
+                let v = row[c] * s;
+                if v > p.value {
+                    *p = Peak {
+                        value: v,
+                        time: t - self.t_impact,
+                    };
+                }
+            }
+            self.rebound = self.rebound.min(row[self.c_v]);
+        }
+    }
+
+    /// The outcome of the run.
+    pub fn finish(self, scenario: Scenario, resolved: Resolved) -> Outcome {
+        Outcome {
+            resolved,
+            peaks: PEAKS.iter().map(|p| p.0).zip(self.peaks).collect(),
+            energy_residual: self.residual,
+            rebound_speed: self.rebound,
+            scenario,
+        }
+    }
+}
+
+/// The settings of the full run of a scenario (from t = 0 to the end of the after-impact time).
+pub fn full_run_settings(scenario: &Scenario) -> Settings {
+    Settings {
+        start: 0.0,
+        stop: scenario.stop_time(),
+        step: scenario.communication_step,
+        input_derivatives: true,
+    }
+}
+
 /// Runs one scenario: resolves it, co-simulates it, streams every output to `csv` (if given).
 pub fn run_scenario(
     plan: &Plan,
@@ -272,22 +347,7 @@ pub fn run_scenario(
         scenario.communication_step = h;
     }
     let resolved = resolve(plan, &scenario)?;
-    let cols: Vec<(usize, f64)> = PEAKS
-        .iter()
-        .map(|(_, c, o, s)| plan.column(c, o).map(|i| (i, *s)))
-        .collect::<Result<_, _>>()?;
-    let c_res = plan.column("vehicle", "energy_residual")?;
-    let c_v = plan.column("vehicle", "v")?;
-    let t_impact = scenario.precrash_time;
-    let mut peaks = vec![
-        Peak {
-            value: f64::NEG_INFINITY,
-            time: f64::NAN
-        };
-        cols.len()
-    ];
-    let mut residual: f64 = 0.0;
-    let mut rebound = f64::INFINITY;
+    let mut tracker = Tracker::new(plan, &scenario)?;
     let mut writer = match csv {
         Some(p) => {
             let f = std::fs::File::create(p)
@@ -298,28 +358,10 @@ pub fn run_scenario(
         }
         None => None,
     };
-    let settings = Settings {
-        start: 0.0,
-        stop: scenario.stop_time(),
-        step: scenario.communication_step,
-        input_derivatives: true,
-    };
     let ov = overrides(plan, &scenario, resolved.v0, resolved.barrier_distance)?;
     let mut line = String::new();
-    cosim::run(plan, &ov, settings, &mut |t, row| {
-        residual = residual.max(row[c_res].abs());
-        if t >= t_impact - 1e-12 {
-            for (p, &(c, s)) in peaks.iter_mut().zip(&cols) {
-                let v = row[c] * s;
-                if v > p.value {
-                    *p = Peak {
-                        value: v,
-                        time: t - t_impact,
-                    };
-                }
-            }
-            rebound = rebound.min(row[c_v]);
-        }
+    cosim::run(plan, &ov, full_run_settings(&scenario), &mut |t, row| {
+        tracker.observe(t, row);
         if let Some(w) = writer.as_mut() {
             use std::fmt::Write as _;
             line.clear();
@@ -335,13 +377,7 @@ pub fn run_scenario(
     if let Some(mut w) = writer {
         w.flush()?;
     }
-    Ok(Outcome {
-        resolved,
-        peaks: PEAKS.iter().map(|p| p.0).zip(peaks).collect(),
-        energy_residual: residual,
-        rebound_speed: rebound,
-        scenario,
-    })
+    Ok(tracker.finish(scenario, resolved))
 }
 
 /// The summary of a study as JSON: per scenario id, each peak as `{"value", "time"}` and the
