@@ -7,7 +7,7 @@
 //! its peak RSS).
 
 use bench::mono::{self, Mono, Work};
-use bench::stats::{measure, measure_pair, Config, Summary};
+use bench::stats::{measure, measure_pair, Config, Paired, Summary};
 use crashsim::cosim::{self, Plan, Settings};
 use crashsim::fmu::{Fmu, Instance, Ty};
 use crashsim::scenario::{self, Scenario};
@@ -311,6 +311,59 @@ impl MasterBuf {
     }
 }
 
+/// `fmi2DoStep` of an FMU through the C ABI against `Model::step` + `Model::outputs` of the same
+/// model in-process, as interleaved pairs.
+fn abi_vs_model<M: Model>(
+    cfg: &Config,
+    fmu: &Fmu,
+    params: &[(&str, f64)],
+    inputs: &[(&str, f64)],
+    h: f64,
+) -> Res<Paired> {
+    let mut inst = abi_instance(fmu, params, inputs)?;
+    let values: Vec<(&str, f64)> = params.iter().chain(inputs).copied().collect();
+    let io = io_with::<M>(&values);
+    let mut io_out = io.clone();
+    let mut m = M::initialize(&io, 0.0).map_err(err)?;
+    let (mut ta, mut tb) = (0.0, 0.0);
+    Ok(measure_pair(
+        cfg,
+        || {
+            inst.do_step(ta, h).expect("doStep");
+            ta += h;
+        },
+        || {
+            m.step(black_box(&io), tb, h).expect("step");
+            m.outputs(&mut io_out);
+            tb += h;
+        },
+    ))
+}
+
+/// A master's whole communication step for one FMU at the default step (`None` at other steps):
+/// `master_step` with the given inputs, then `after` (e.g. input derivatives).
+fn master_measure(
+    cfg: &Config,
+    fmu: &Fmu,
+    params: &[(&str, f64)],
+    inputs: &[(&str, f64)],
+    ins: &[(u32, f64)],
+    h: f64,
+    mut after: impl FnMut(&mut Instance),
+) -> Res<Option<Summary>> {
+    if h != 1e-3 {
+        return Ok(None);
+    }
+    let mut inst = abi_instance(fmu, params, inputs)?;
+    let mut buf = MasterBuf::new(fmu);
+    let mut tm = 0.0;
+    Ok(Some(measure(cfg, || {
+        master_step(&mut inst, ins, tm, h, &mut buf);
+        after(&mut inst);
+        tm += h;
+    })))
+}
+
 fn section_do_step(md: &mut String, cfg: &Config, root: &Path) -> Res<Vec<StepRow>> {
     let load = |id: &str| Fmu::load(&root.join(format!("dist/{id}.fmu")));
     let (f_abs, f_veh, f_occ) = (load("abs")?, load("vehicle")?, load("occupant")?);
@@ -318,35 +371,9 @@ fn section_do_step(md: &mut String, cfg: &Config, root: &Path) -> Res<Vec<StepRo
     for h in [1e-3, 1e-5] {
         // Controller.
         {
-            let mut inst = abi_instance(&f_abs, &[], ABS_INPUTS)?;
-            let io = io_with::<abs::Abs>(ABS_INPUTS);
-            let mut io_out = io.clone();
-            let mut m = abs::Abs::initialize(&io, 0.0).map_err(err)?;
-            let (mut ta, mut tb) = (0.0, 0.0);
-            let p = measure_pair(
-                cfg,
-                || {
-                    inst.do_step(ta, h).expect("doStep");
-                    ta += h;
-                },
-                || {
-                    m.step(black_box(&io), tb, h).expect("step");
-                    m.outputs(&mut io_out);
-                    tb += h;
-                },
-            );
-            let master = if h == 1e-3 {
-                let mut inst = abi_instance(&f_abs, &[], ABS_INPUTS)?;
-                let mut buf = MasterBuf::new(&f_abs);
-                let ins: Vec<(u32, f64)> = (0..5).map(|vr| (vr, 1.0 + vr as f64)).collect();
-                let mut tm = 0.0;
-                Some(measure(cfg, || {
-                    master_step(&mut inst, &ins, tm, h, &mut buf);
-                    tm += h;
-                }))
-            } else {
-                None
-            };
+            let p = abi_vs_model::<abs::Abs>(cfg, &f_abs, &[], ABS_INPUTS, h)?;
+            let ins: Vec<(u32, f64)> = (0..5).map(|vr| (vr, 1.0 + vr as f64)).collect();
+            let master = master_measure(cfg, &f_abs, &[], ABS_INPUTS, &ins, h, |_| {})?;
             rows.push(StepRow {
                 fmu: "abs",
                 h,
@@ -359,38 +386,12 @@ fn section_do_step(md: &mut String, cfg: &Config, root: &Path) -> Res<Vec<StepRo
         }
         // Vehicle.
         {
-            let mut inst = abi_instance(&f_veh, VEHICLE_PARAMS, &[])?;
-            let io = io_with::<vehicle::VehicleFmu>(VEHICLE_PARAMS);
-            let mut io_out = io.clone();
-            let mut m = vehicle::VehicleFmu::initialize(&io, 0.0).map_err(err)?;
-            let (mut ta, mut tb) = (0.0, 0.0);
-            let p = measure_pair(
-                cfg,
-                || {
-                    inst.do_step(ta, h).expect("doStep");
-                    ta += h;
-                },
-                || {
-                    m.step(black_box(&io), tb, h).expect("step");
-                    m.outputs(&mut io_out);
-                    tb += h;
-                },
-            );
+            let p = abi_vs_model::<vehicle::VehicleFmu>(cfg, &f_veh, VEHICLE_PARAMS, &[], h)?;
             let inputs = vehicle::physics::Inputs::default();
             let mut v = new_vehicle();
             let physics = measure(cfg, || v.advance(black_box(&inputs), h));
-            let master = if h == 1e-3 {
-                let mut inst = abi_instance(&f_veh, VEHICLE_PARAMS, &[])?;
-                let mut buf = MasterBuf::new(&f_veh);
-                let ins: Vec<(u32, f64)> = (0..4).map(|vr| (vr, 0.0)).collect();
-                let mut tm = 0.0;
-                Some(measure(cfg, || {
-                    master_step(&mut inst, &ins, tm, h, &mut buf);
-                    tm += h;
-                }))
-            } else {
-                None
-            };
+            let ins: Vec<(u32, f64)> = (0..4).map(|vr| (vr, 0.0)).collect();
+            let master = master_measure(cfg, &f_veh, VEHICLE_PARAMS, &[], &ins, h, |_| {})?;
             rows.push(StepRow {
                 fmu: "vehicle",
                 h,
@@ -446,20 +447,11 @@ fn section_do_step(md: &mut String, cfg: &Config, root: &Path) -> Res<Vec<StepRo
                 o.advance(black_box(&start), black_box(&rate), h)
                     .expect("step")
             });
-            let master = if h == 1e-3 {
-                let mut inst = abi_instance(&f_occ, &[], &[("v", 15.0)])?;
-                let mut buf = MasterBuf::new(&f_occ);
-                let ins: Vec<(u32, f64)> = vrs.iter().map(|&vr| (vr, vals[vr as usize])).collect();
-                let mut tm = 0.0;
-                Some(measure(cfg, || {
-                    master_step(&mut inst, &ins, tm, h, &mut buf);
-                    inst.set_real_input_derivatives(&vrs, &[1; 8], &ders)
-                        .expect("derivatives");
-                    tm += h;
-                }))
-            } else {
-                None
-            };
+            let ins: Vec<(u32, f64)> = vrs.iter().map(|&vr| (vr, vals[vr as usize])).collect();
+            let master = master_measure(cfg, &f_occ, &[], &[("v", 15.0)], &ins, h, |inst| {
+                inst.set_real_input_derivatives(&vrs, &[1; 8], &ders)
+                    .expect("derivatives");
+            })?;
             rows.push(StepRow {
                 fmu: "occupant",
                 h,
