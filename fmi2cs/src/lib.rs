@@ -8,12 +8,14 @@
 //!
 //! Nothing here allocates or formats in the `fmi2DoStep` path unless a message is logged.
 
+pub mod declare;
 pub mod ffi;
 pub mod instance;
 pub mod types;
 pub mod vars;
 pub mod xml;
 
+pub use declare::Variables;
 pub use instance::Instance;
 pub use vars::{Causality, Initial, VarType, Variability, Variable};
 

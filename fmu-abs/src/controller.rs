@@ -1,21 +1,24 @@
 //! The vehicle dynamics controller as plain Rust: an ABS slip relay per axle and the active
-//! suspension laws of the five study cases. No FMI here.
+//! suspension laws of the five study cases. The only FMI here is the declaration of the
+//! parameter, measurement and command structs as the FMU's variables
+//! (`#[derive(fmi2cs::Variables)]`: each variable is declared once, on its field).
 
 use serde::{Deserialize, Serialize};
 
-/// The study cases (Table 1 of the paper).
+/// The study cases (Table 1 of the paper); the discriminant is the case number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[repr(i32)]
 pub enum Case {
     /// 1: free rolling, no control.
-    FreeRolling,
+    FreeRolling = 1,
     /// 2: ABS only.
-    Abs,
+    Abs = 2,
     /// 3: ABS and active suspension lifting both axles.
-    AbsActiveSuspension,
+    AbsActiveSuspension = 3,
     /// 4: ABS and anti-pitch (front up, rear down in proportion to the pitch angle).
-    AbsAntiPitch,
+    AbsAntiPitch = 4,
     /// 5: ABS and under-pitch (front up, rear down: the car meets the barrier nose-up).
-    AbsUnderPitch,
+    AbsUnderPitch = 5,
 }
 
 impl Case {
@@ -37,26 +40,46 @@ impl Case {
     }
 }
 
-/// Controller parameters (SI).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+/// Controller parameters (SI): the FMU's parameters, in value-reference order.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, fmi2cs::Variables)]
+#[fmi(parameter, default)]
 pub struct Params {
-    pub case: Case,
-    /// The relay releases the brake when the slip reaches this value (paper: 0.30).
+    /// Study case of Table 1: 1 free rolling, 2 ABS, 3 ABS + AS, 4 ABS + anti-pitch, 5 ABS +
+    /// under-pitch (paper, Table 1)
+    #[fmi(start = 2, min = 1, max = 5)]
+    pub case: i32,
+    /// Slip at which the ABS releases the brake (paper text: 0.3)
+    #[fmi(start = 0.30, min = 0.0, max = 1.0)]
     pub slip_release: f64,
-    /// The relay re-applies the brake when the slip falls to this value (paper: 0.18).
+    /// Slip at which the ABS re-applies the brake (paper text: 0.18); must be below
+    /// slip_release
+    #[fmi(start = 0.18, min = 0.0, max = 1.0)]
     pub slip_apply: f64,
-    /// Brake torque when applied, front axle (N m).
+    /// Front axle brake torque when applied (project default: enough to lock the wheels, so
+    /// the ABS cycles)
+    #[fmi(start = 3000.0, unit = "N.m", min = 0.0, max = 1e5)]
     pub brake_torque_max_front: f64,
-    /// Brake torque when applied, rear axle (N m).
+    /// Rear axle brake torque when applied (project default: enough to lock the wheels)
+    #[fmi(start = 1500.0, unit = "N.m", min = 0.0, max = 1e5)]
     pub brake_torque_max_rear: f64,
-    /// Rolling radius used to compute the slip (m).
+    /// Wheel rolling radius used for the slip (project default; must match the vehicle)
+    #[fmi(start = 0.30, unit = "m", min = 0.05, max = 2.0)]
     pub wheel_radius: f64,
-    /// Speed below which the slip's denominator is held at this value (m/s).
+    /// Slip denominator floor: slip = (v - omega r)/max(|v|, floor) (project default, keeps
+    /// the slip finite at standstill)
+    #[fmi(start = 0.5, unit = "m/s", min = 1e-3, max = 10.0)]
     pub slip_velocity_floor: f64,
-    /// Active suspension force per axle (N).
+    /// Active suspension force per axle (paper text: 2000 N per wheel)
+    #[fmi(start = 2000.0, unit = "N", min = 0.0, max = 1e5)]
     pub suspension_force: f64,
-    /// Pitch angle at which the anti-pitch force saturates (rad).
+    /// Anti-pitch (case 4): u_front = -u_rear = suspension_force * clip(theta /
+    /// anti_pitch_band, -1, 1) (project default 0.25 deg)
+    #[fmi(start = 0.25f64 * std::f64::consts::PI / 180.0, unit = "rad", min = 1e-6, max = 1.0)]
     pub anti_pitch_band: f64,
+    /// Controller sample period; outputs change only at sample instants (project default: the
+    /// default communication step)
+    #[fmi(start = 1e-3, unit = "s", min = 1e-7, max = 10.0)]
+    pub sample_period: f64,
 }
 
 /// Tyre slip from vehicle speed and wheel spin, regularised at low speed:
@@ -95,33 +118,60 @@ impl Default for Relay {
     }
 }
 
-/// What the controller measures at a sample instant.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// What the controller measures at a sample instant: the FMU's inputs (the contract: these
+/// names are what a third-party controller must offer).
+#[derive(Clone, Copy, Debug, PartialEq, fmi2cs::Variables)]
+#[fmi(input, default)]
 pub struct Measurements {
+    /// Vehicle speed (forward positive)
+    #[fmi(start = 0.0, unit = "m/s")]
     pub v: f64,
+    /// Front axle spin rate
+    #[fmi(start = 0.0, unit = "rad/s")]
     pub omega_front: f64,
+    /// Rear axle spin rate
+    #[fmi(start = 0.0, unit = "rad/s")]
     pub omega_rear: f64,
+    /// Body pitch angle, nose-down positive
+    #[fmi(start = 0.0, unit = "rad")]
     pub theta: f64,
+    /// Body pitch rate, nose-down positive
+    #[fmi(start = 0.0, unit = "rad/s")]
     pub theta_dot: f64,
 }
 
-/// What the controller commands until the next sample instant.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// What the controller commands until the next sample instant: the FMU's outputs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, fmi2cs::Variables)]
+#[fmi(output)]
 pub struct Commands {
+    /// Brake torque demanded at the front axle (>= 0)
+    #[fmi(unit = "N.m", variability = "discrete")]
     pub brake_torque_front: f64,
+    /// Brake torque demanded at the rear axle (>= 0)
+    #[fmi(unit = "N.m", variability = "discrete")]
     pub brake_torque_rear: f64,
+    /// Active suspension force demanded at the front axle, positive up on the body
+    #[fmi(unit = "N", variability = "discrete")]
     pub suspension_force_front: f64,
+    /// Active suspension force demanded at the rear axle, positive up on the body
+    #[fmi(unit = "N", variability = "discrete")]
     pub suspension_force_rear: f64,
+    /// ABS relay state of the front axle (true = brake applied)
     pub brake_applied_front: bool,
+    /// ABS relay state of the rear axle (true = brake applied)
     pub brake_applied_rear: bool,
+    /// Front slip the controller computed at the latest sample
+    #[fmi(name = "slip_estimate_front", variability = "discrete")]
     pub slip_front: f64,
+    /// Rear slip the controller computed at the latest sample
+    #[fmi(name = "slip_estimate_rear", variability = "discrete")]
     pub slip_rear: f64,
 }
 
 /// Active-suspension forces (front, rear), N, positive up on the body.
-pub fn suspension_forces(p: &Params, theta: f64) -> (f64, f64) {
+pub fn suspension_forces(case: Case, p: &Params, theta: f64) -> (f64, f64) {
     let f = p.suspension_force;
-    match p.case {
+    match case {
         Case::FreeRolling | Case::Abs => (0.0, 0.0),
         Case::AbsActiveSuspension => (f, f),
         Case::AbsAntiPitch => {
@@ -136,13 +186,19 @@ pub fn suspension_forces(p: &Params, theta: f64) -> (f64, f64) {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Controller {
     pub params: Params,
+    /// `params.case` as a [`Case`] (checked once, by [`Controller::new`]).
+    pub case: Case,
     pub front: Relay,
     pub rear: Relay,
     pub commands: Commands,
 }
 
 impl Controller {
+    /// The controller with both relays applied, after the checks between parameters (the FMI
+    /// layer has checked each against its range; in-process callers get the same checks here).
     pub fn new(params: Params) -> Result<Self, String> {
+        fmi2cs::Variables::check_ranges(&params)?;
+        let case = Case::from_number(params.case)?;
         if params.slip_apply >= params.slip_release {
             return Err(format!(
                 "slip_apply = {} must be below slip_release = {} (the relay needs hysteresis)",
@@ -151,6 +207,7 @@ impl Controller {
         }
         Ok(Controller {
             params,
+            case,
             front: Relay::new(),
             rear: Relay::new(),
             commands: Commands::default(),
@@ -162,7 +219,7 @@ impl Controller {
         let p = &self.params;
         let sf = slip(m.v, m.omega_front, p.wheel_radius, p.slip_velocity_floor);
         let sr = slip(m.v, m.omega_rear, p.wheel_radius, p.slip_velocity_floor);
-        let (on_f, on_r) = if p.case.brakes() {
+        let (on_f, on_r) = if self.case.brakes() {
             (
                 self.front.update(sf, p.slip_release, p.slip_apply),
                 self.rear.update(sr, p.slip_release, p.slip_apply),
@@ -170,7 +227,7 @@ impl Controller {
         } else {
             (false, false)
         };
-        let (uf, ur) = suspension_forces(p, m.theta);
+        let (uf, ur) = suspension_forces(self.case, p, m.theta);
         self.commands = Commands {
             brake_torque_front: if on_f { p.brake_torque_max_front } else { 0.0 },
             brake_torque_rear: if on_r { p.brake_torque_max_rear } else { 0.0 },
@@ -190,15 +247,8 @@ mod tests {
 
     pub(crate) fn params(case: Case) -> Params {
         Params {
-            case,
-            slip_release: 0.30,
-            slip_apply: 0.18,
-            brake_torque_max_front: 3000.0,
-            brake_torque_max_rear: 1500.0,
-            wheel_radius: 0.3,
-            slip_velocity_floor: 0.5,
-            suspension_force: 2000.0,
-            anti_pitch_band: 0.25f64.to_radians(),
+            case: case as i32,
+            ..Params::default()
         }
     }
 
@@ -236,27 +286,40 @@ mod tests {
     fn active_suspension_laws() {
         let band = 0.25f64.to_radians();
         assert_eq!(
-            suspension_forces(&params(Case::FreeRolling), 0.01),
+            suspension_forces(Case::FreeRolling, &params(Case::FreeRolling), 0.01),
             (0.0, 0.0)
         );
-        assert_eq!(suspension_forces(&params(Case::Abs), 0.01), (0.0, 0.0));
         assert_eq!(
-            suspension_forces(&params(Case::AbsActiveSuspension), 0.01),
+            suspension_forces(Case::Abs, &params(Case::Abs), 0.01),
+            (0.0, 0.0)
+        );
+        assert_eq!(
+            suspension_forces(
+                Case::AbsActiveSuspension,
+                &params(Case::AbsActiveSuspension),
+                0.01
+            ),
             (2000.0, 2000.0)
         );
         assert_eq!(
-            suspension_forces(&params(Case::AbsUnderPitch), -0.01),
+            suspension_forces(Case::AbsUnderPitch, &params(Case::AbsUnderPitch), -0.01),
             (2000.0, -2000.0)
         );
         let ap = params(Case::AbsAntiPitch);
         // Proportional inside the band, odd in theta, saturated outside.
-        let (f, r) = suspension_forces(&ap, 0.5 * band);
+        let (f, r) = suspension_forces(Case::AbsAntiPitch, &ap, 0.5 * band);
         assert!((f - 1000.0).abs() < 1e-9 && (r + 1000.0).abs() < 1e-9);
-        let (f, r) = suspension_forces(&ap, -0.25 * band);
+        let (f, r) = suspension_forces(Case::AbsAntiPitch, &ap, -0.25 * band);
         assert!((f + 500.0).abs() < 1e-9 && (r - 500.0).abs() < 1e-9);
-        assert_eq!(suspension_forces(&ap, 3.0 * band), (2000.0, -2000.0));
-        assert_eq!(suspension_forces(&ap, -3.0 * band), (-2000.0, 2000.0));
-        assert_eq!(suspension_forces(&ap, 0.0), (0.0, -0.0));
+        assert_eq!(
+            suspension_forces(Case::AbsAntiPitch, &ap, 3.0 * band),
+            (2000.0, -2000.0)
+        );
+        assert_eq!(
+            suspension_forces(Case::AbsAntiPitch, &ap, -3.0 * band),
+            (-2000.0, 2000.0)
+        );
+        assert_eq!(suspension_forces(Case::AbsAntiPitch, &ap, 0.0), (0.0, -0.0));
     }
 
     #[test]

@@ -8,14 +8,20 @@ fn instance() -> Instance<Abs> {
     Instance::new("abs-test", None, std::ptr::null_mut(), false)
 }
 
-fn set_real(inst: &mut Instance<Abs>, var: Var, value: f64) {
-    inst.set("fmi2SetReal", VarType::Real, &[var as u32], &[value])
+/// The value reference of `name` (the tests address variables by name, as a master does).
+fn vr(name: &str) -> u32 {
+    fmi2cs::declare::value_reference(Vars::table(), name).expect(name)
+}
+
+fn set_real(inst: &mut Instance<Abs>, name: &str, value: f64) {
+    inst.set("fmi2SetReal", VarType::Real, &[vr(name)], &[value])
         .unwrap();
 }
 
-fn get(inst: &mut Instance<Abs>, var: Var) -> f64 {
+fn get(inst: &mut Instance<Abs>, name: &str) -> f64 {
     let mut out = 0.0;
-    inst.get("fmi2GetReal", var.def().ty, &[var as u32], |_, v| out = v)
+    let ty = Vars::table()[vr(name) as usize].ty;
+    inst.get("fmi2GetReal", ty, &[vr(name)], |_, v| out = v)
         .unwrap();
     out
 }
@@ -35,19 +41,14 @@ fn relay_switches_at_sample_instants() {
         0.05 + 0.35 * if p < 0.5 { 2.0 * p } else { 2.0 - 2.0 * p }
     };
     let mut inst = instance();
-    inst.set(
-        "fmi2SetInteger",
-        VarType::Integer,
-        &[Var::CaseNumber as u32],
-        &[2.0],
-    )
-    .unwrap();
-    set_real(&mut inst, Var::SamplePeriod, period);
+    inst.set("fmi2SetInteger", VarType::Integer, &[vr("case")], &[2.0])
+        .unwrap();
+    set_real(&mut inst, "sample_period", period);
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
-    set_real(&mut inst, Var::V, v);
-    set_real(&mut inst, Var::OmegaFront, v * (1.0 - slip_at(0.0)) / r);
-    set_real(&mut inst, Var::OmegaRear, v / r);
+    set_real(&mut inst, "v", v);
+    set_real(&mut inst, "omega_front", v * (1.0 - slip_at(0.0)) / r);
+    set_real(&mut inst, "omega_rear", v / r);
     inst.exit_initialization_mode().unwrap();
 
     // Independent expectation: a relay evaluated only at t_k = k * period.
@@ -58,7 +59,7 @@ fn relay_switches_at_sample_instants() {
     for i in 0..n {
         let t = i as f64 * h;
         let s = slip_at(t);
-        set_real(&mut inst, Var::OmegaFront, v * (1.0 - s) / r);
+        set_real(&mut inst, "omega_front", v * (1.0 - s) / r);
         inst.do_step(t, h).unwrap();
         // The sample instants in [t, t + h): here one every 5 steps.
         if i % 5 == 0 {
@@ -73,9 +74,9 @@ fn relay_switches_at_sample_instants() {
                 switches += 1;
             }
         }
-        let applied = get(&mut inst, Var::BrakeAppliedFront) != 0.0;
+        let applied = get(&mut inst, "brake_applied_front") != 0.0;
         assert_eq!(applied, expected_applied, "step {i} (t = {t:.4} s)");
-        let torque = get(&mut inst, Var::BrakeTorqueFront);
+        let torque = get(&mut inst, "brake_torque_front");
         assert_eq!(
             torque,
             if expected_applied { 3000.0 } else { 0.0 },
@@ -83,7 +84,7 @@ fn relay_switches_at_sample_instants() {
         );
         // Outputs change only at sample instants: the reported slip is the held sample.
         assert!(
-            (get(&mut inst, Var::SlipEstimateFront) - held_slip).abs() < 1e-12,
+            (get(&mut inst, "slip_estimate_front") - held_slip).abs() < 1e-12,
             "step {i}"
         );
     }
@@ -92,7 +93,7 @@ fn relay_switches_at_sample_instants() {
         "the history must cross the thresholds several times ({switches})"
     );
     // The rear wheel rolls freely: never released.
-    assert_eq!(get(&mut inst, Var::BrakeAppliedRear), 1.0);
+    assert_eq!(get(&mut inst, "brake_applied_rear"), 1.0);
 }
 
 /// With the sample period equal to the communication step, each step takes exactly one sample.
@@ -100,11 +101,11 @@ fn relay_switches_at_sample_instants() {
 fn one_sample_per_step_when_period_equals_step() {
     let h = 1e-3;
     let mut inst = instance();
-    set_real(&mut inst, Var::SamplePeriod, h);
+    set_real(&mut inst, "sample_period", h);
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
-    set_real(&mut inst, Var::V, 10.0);
-    set_real(&mut inst, Var::OmegaFront, 10.0 / 0.3);
+    set_real(&mut inst, "v", 10.0);
+    set_real(&mut inst, "omega_front", 10.0 / 0.3);
     inst.exit_initialization_mode().unwrap();
     let mut t = 0.0;
     for k in 0..1000u64 {
@@ -117,52 +118,37 @@ fn one_sample_per_step_when_period_equals_step() {
 #[test]
 fn initialization_outputs_come_from_the_initial_inputs() {
     let mut inst = instance();
-    inst.set(
-        "fmi2SetInteger",
-        VarType::Integer,
-        &[Var::CaseNumber as u32],
-        &[5.0],
-    )
-    .unwrap();
+    inst.set("fmi2SetInteger", VarType::Integer, &[vr("case")], &[5.0])
+        .unwrap();
     inst.enter_initialization_mode().unwrap();
-    set_real(&mut inst, Var::V, 15.0);
-    set_real(&mut inst, Var::OmegaFront, 0.0); // locked: slip 1
-    set_real(&mut inst, Var::OmegaRear, 50.0);
-    assert_eq!(get(&mut inst, Var::BrakeAppliedFront), 0.0);
-    assert_eq!(get(&mut inst, Var::SuspensionForceFront), 2000.0);
-    assert_eq!(get(&mut inst, Var::SuspensionForceRear), -2000.0);
+    set_real(&mut inst, "v", 15.0);
+    set_real(&mut inst, "omega_front", 0.0); // locked: slip 1
+    set_real(&mut inst, "omega_rear", 50.0);
+    assert_eq!(get(&mut inst, "brake_applied_front"), 0.0);
+    assert_eq!(get(&mut inst, "suspension_force_front"), 2000.0);
+    assert_eq!(get(&mut inst, "suspension_force_rear"), -2000.0);
     inst.exit_initialization_mode().unwrap();
     assert_eq!(inst.state(), State::StepComplete);
-    assert_eq!(get(&mut inst, Var::BrakeTorqueRear), 1500.0);
+    assert_eq!(get(&mut inst, "brake_torque_rear"), 1500.0);
 }
 
 #[test]
 fn bad_case_is_refused_at_exit_initialization_and_can_be_fixed() {
     let mut inst = instance();
-    inst.set(
-        "fmi2SetInteger",
-        VarType::Integer,
-        &[Var::CaseNumber as u32],
-        &[7.0],
-    )
-    .unwrap();
+    inst.set("fmi2SetInteger", VarType::Integer, &[vr("case")], &[7.0])
+        .unwrap();
     inst.enter_initialization_mode().unwrap();
     assert!(inst.exit_initialization_mode().is_err());
     assert_eq!(inst.state(), State::InitializationMode);
-    inst.set(
-        "fmi2SetInteger",
-        VarType::Integer,
-        &[Var::CaseNumber as u32],
-        &[3.0],
-    )
-    .unwrap();
+    inst.set("fmi2SetInteger", VarType::Integer, &[vr("case")], &[3.0])
+        .unwrap();
     inst.exit_initialization_mode().unwrap();
 }
 
 #[test]
 fn variable_table_is_well_formed() {
-    fmi2cs::xml::check_table(Var::TABLE).unwrap();
-    for (i, v) in Var::ALL.iter().enumerate() {
-        assert_eq!(*v as usize, i);
-    }
+    fmi2cs::xml::check_table(Vars::table()).unwrap();
+    assert_eq!(Vars::table().len(), Vars::COUNT);
+    // The contract's value references are kept: inputs first, then outputs, then parameters.
+    assert_eq!((vr("v"), vr("brake_torque_front"), vr("case")), (0, 5, 13));
 }

@@ -1,0 +1,168 @@
+//! Each variable declared once: the [`Variables`] trait that `#[derive(fmi2cs::Variables)]`
+//! implements on a model's parameter, input and output structs, and on the struct that lays the
+//! groups out in value-reference order.
+//!
+//! ```
+//! use fmi2cs::Variables;
+//!
+//! /// Parameters of a tiny model.
+//! #[derive(Debug, PartialEq, fmi2cs::Variables)]
+//! #[fmi(parameter, default)]
+//! pub struct Params {
+//!     /// Gain k (example default).
+//!     #[fmi(start = 2.0, min = 0.0, max = 10.0)]
+//!     pub gain: f64,
+//!     /// Stage {i} of a curve.
+//!     #[fmi(start = [1.0, 2.0], unit = "m", min = 0.0)]
+//!     pub stage: [f64; 2],
+//! }
+//!
+//! /// Outputs.
+//! #[derive(fmi2cs::Variables)]
+//! #[fmi(output)]
+//! pub struct Outputs {
+//!     /// y = k u.
+//!     #[fmi(unit = "m")]
+//!     pub y: f64,
+//! }
+//!
+//! /// The model's variables in value-reference order.
+//! #[derive(fmi2cs::Variables)]
+//! #[fmi(group)]
+//! pub struct Vars {
+//!     outputs: Outputs,
+//!     params: Params,
+//! }
+//!
+//! let t = Vars::table();
+//! assert_eq!(t.len(), 4);
+//! assert_eq!((t[0].name, t[1].name, t[3].name), ("y", "gain", "stage_2"));
+//! assert_eq!(t[3].description, "Stage 2 of a curve.");
+//! assert_eq!((t[1].start, t[3].start), (Some(2.0), Some(2.0)));
+//! assert_eq!(Vars::PARAMS, 1);
+//! let mut io = fmi2cs::Io::from_table(t);
+//! assert_eq!(Params::read(&io, Vars::PARAMS), Params::default());
+//! io.set_real(1u32, 11.0);
+//! let e = Params::read(&io, Vars::PARAMS).check_ranges().unwrap_err();
+//! assert_eq!(e, "gain = 11 is outside its allowed range [0, 10]");
+//! ```
+//!
+//! Attributes. On the struct, one of `parameter`, `input`, `output` (the causality of every
+//! field) or `group` (every field a nested group), and `default` to derive `Default` from the
+//! fields' `start` values (then every scalar field has a `start`; a nested group takes
+//! `default = <expr>` or its own `Default`). On a field: `start`, `min`, `max` (inclusive, the
+//! range the FMI layer enforces), `unit` (SI, as in the modelDescription), `name` (when the FMI
+//! name is not the field name), `causality`, `variability`, and `flatten` with an optional
+//! `prefix` for a nested group (its variables are named `<prefix><name>`; its `///` doc heads the
+//! nested descriptions). The `///` doc of a field is the variable's description; in an array
+//! field's doc, `{i}` stands for the element's number (1-based). Field types: `f64` (Real),
+//! `i32` and `usize` (Integer), `bool` (Boolean), arrays of these, and nested groups.
+
+use crate::{Causality, Initial, Io, VarType, Variability, Variable};
+
+pub use fmi2cs_derive::Variables;
+
+/// A group of FMI variables stored as the fields of a struct (implemented by
+/// `#[derive(fmi2cs::Variables)]`; see the [module documentation](self)).
+pub trait Variables: Sized {
+    /// Number of scalar variables in the group.
+    const COUNT: usize;
+
+    /// Appends the group's variables to `out`, in value-reference order, with the fields of
+    /// `start` as start values (none for outputs), every name prefixed with `prefix`, and
+    /// `context` (the enclosing group's doc) heading the descriptions of a nested group.
+    fn declare(start: Option<&Self>, prefix: &str, context: &str, out: &mut Vec<Variable>);
+
+    /// Reads the group from `io`, its first variable at value reference `base`.
+    fn read(io: &Io, base: usize) -> Self;
+
+    /// Writes the group into `io`, its first variable at value reference `base`.
+    fn write(&self, io: &mut Io, base: usize);
+
+    /// The group's own table (value references from 0), built once.
+    fn table() -> &'static [Variable];
+
+    /// The start values, for groups that derive `Default` (`#[fmi(default)]`).
+    fn defaults() -> Option<Self> {
+        None
+    }
+
+    /// Checks every value against its declared range (and Reals for being finite), with the
+    /// message the FMI layer gives: variable name, value and allowed range.
+    fn check_ranges(&self) -> Result<(), String> {
+        let table = Self::table();
+        let mut io = Io::from_table(table);
+        self.write(&mut io, 0);
+        for (vr, var) in table.iter().enumerate() {
+            let value = io.raw(vr);
+            if !value.is_finite() {
+                return Err(format!("{} = {} is not a finite number", var.name, value));
+            }
+            var.check_range(value)?;
+        }
+        Ok(())
+    }
+}
+
+/// One scalar variable as the derive declares it (not for direct use).
+#[doc(hidden)]
+pub struct ScalarDecl<'a> {
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Option<Variability>,
+    pub name: String,
+    pub start: Option<f64>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub unit: &'static str,
+    pub description: String,
+    pub context: &'a str,
+}
+
+fn leak(s: String) -> &'static str {
+    Box::leak(s.into_boxed_str())
+}
+
+/// Appends one derived scalar with the attributes the FMI 2.0 standard expects for its
+/// causality: parameters fixed and exact, inputs continuous (Reals) or discrete, outputs
+/// calculated (no start), continuous Reals unless declared discrete. Each table is built once
+/// per process, so the leaked names and descriptions are bounded.
+#[doc(hidden)]
+pub fn declare_scalar(out: &mut Vec<Variable>, d: ScalarDecl) {
+    let continuous = if d.ty == VarType::Real {
+        Variability::Continuous
+    } else {
+        Variability::Discrete
+    };
+    let (variability, initial, start) = match d.causality {
+        Causality::Parameter => (Variability::Fixed, Some(Initial::Exact), d.start),
+        Causality::Input => (continuous, None, d.start),
+        Causality::Output => (continuous, Some(Initial::Calculated), None),
+        _ => (continuous, Some(Initial::Exact), d.start),
+    };
+    let description = if d.context.is_empty() {
+        d.description
+    } else {
+        format!("{}: {}", d.context, d.description)
+    };
+    out.push(Variable {
+        name: leak(d.name),
+        ty: d.ty,
+        causality: d.causality,
+        variability: d.variability.unwrap_or(variability),
+        initial,
+        start,
+        min: d.min,
+        max: d.max,
+        unit: (!d.unit.is_empty()).then_some(d.unit),
+        description: leak(description),
+    });
+}
+
+/// The value reference of the variable `name` in `table`, if it has one.
+pub fn value_reference(table: &[Variable], name: &str) -> Option<crate::ValueRef> {
+    table
+        .iter()
+        .position(|v| v.name == name)
+        .map(|i| i as crate::ValueRef)
+}
