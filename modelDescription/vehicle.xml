@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{f1acdfd4-be5f-1106-dbb1-cb8b7a4896c7}" description="3-DOF vehicle dynamics-crash plant: body x, z, pitch; wheel spin with Coulomb brakes; active suspension; upper and lower plastic front-end rails; rigid barrier" author="crash co-simulation FMUs project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2cs 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{0cb5d99c-b07b-1db6-b96e-e66957bc722c}" description="3-DOF vehicle dynamics-crash plant: body x, z, pitch; wheel spin with Coulomb brakes; active suspension; upper and lower plastic front-end rails; rigid barrier" author="crash co-simulation FMUs project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2cs 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
@@ -250,99 +250,99 @@
       <Real unit="m" min="0" max="2" start="0.25"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="upper_rail_stages" valueReference="56" description="Number of stages of the upper rail curve, eq (8) (project default 4: 84 kN at 40 mm, 95 kN at 0.35 m, 125 kN at 0.60 m)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="upper_rail_stages" valueReference="56" description="Upper rail curve: Number of stages in use; stiffness entries and stage ends beyond it are ignored" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="6" start="4"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="upper_rail_stiffness_1" valueReference="57" description="Slope of stage 1 of the upper rail curve, eq (8) (project default; unused beyond upper_rail_stages)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="upper_rail_stiffness_1" valueReference="57" description="Upper rail curve: Slope of stage 1, eq (8); stage 1 &gt; 0 (unused beyond the number of stages)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="2100000"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="upper_rail_stiffness_2" valueReference="58" description="Slope of stage 2 of the upper rail curve, eq (8) (project default; unused beyond upper_rail_stages)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="upper_rail_stiffness_2" valueReference="58" description="Upper rail curve: Slope of stage 2, eq (8); stage 1 &gt; 0 (unused beyond the number of stages)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="35500"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="upper_rail_stiffness_3" valueReference="59" description="Slope of stage 3 of the upper rail curve, eq (8) (project default; unused beyond upper_rail_stages)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="upper_rail_stiffness_3" valueReference="59" description="Upper rail curve: Slope of stage 3, eq (8); stage 1 &gt; 0 (unused beyond the number of stages)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="120000"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="upper_rail_stiffness_4" valueReference="60" description="Slope of stage 4 of the upper rail curve, eq (8) (project default; unused beyond upper_rail_stages)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="upper_rail_stiffness_4" valueReference="60" description="Upper rail curve: Slope of stage 4, eq (8); stage 1 &gt; 0 (unused beyond the number of stages)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="900000"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="upper_rail_stiffness_5" valueReference="61" description="Slope of stage 5 of the upper rail curve, eq (8) (project default; unused beyond upper_rail_stages)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="upper_rail_stiffness_5" valueReference="61" description="Upper rail curve: Slope of stage 5, eq (8); stage 1 &gt; 0 (unused beyond the number of stages)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="upper_rail_stiffness_6" valueReference="62" description="Slope of stage 6 of the upper rail curve, eq (8) (project default; unused beyond upper_rail_stages)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="upper_rail_stiffness_6" valueReference="62" description="Upper rail curve: Slope of stage 6, eq (8); stage 1 &gt; 0 (unused beyond the number of stages)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="upper_rail_stage_end_1" valueReference="63" description="Deflection where stage 1 of the upper rail ends, eq (8); strictly increasing (project default; unused beyond upper_rail_stages - 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="upper_rail_stage_end_1" valueReference="63" description="Upper rail curve: Deflection where stage 1 ends and the next starts, eq (8); strictly increasing (unused beyond the number of stages - 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.04"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="upper_rail_stage_end_2" valueReference="64" description="Deflection where stage 2 of the upper rail ends, eq (8); strictly increasing (project default; unused beyond upper_rail_stages - 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="upper_rail_stage_end_2" valueReference="64" description="Upper rail curve: Deflection where stage 2 ends and the next starts, eq (8); strictly increasing (unused beyond the number of stages - 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.35"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="upper_rail_stage_end_3" valueReference="65" description="Deflection where stage 3 of the upper rail ends, eq (8); strictly increasing (project default; unused beyond upper_rail_stages - 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="upper_rail_stage_end_3" valueReference="65" description="Upper rail curve: Deflection where stage 3 ends and the next starts, eq (8); strictly increasing (unused beyond the number of stages - 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.6"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="upper_rail_stage_end_4" valueReference="66" description="Deflection where stage 4 of the upper rail ends, eq (8); strictly increasing (project default; unused beyond upper_rail_stages - 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="upper_rail_stage_end_4" valueReference="66" description="Upper rail curve: Deflection where stage 4 ends and the next starts, eq (8); strictly increasing (unused beyond the number of stages - 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="upper_rail_stage_end_5" valueReference="67" description="Deflection where stage 5 of the upper rail ends, eq (8); strictly increasing (project default; unused beyond upper_rail_stages - 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="upper_rail_stage_end_5" valueReference="67" description="Upper rail curve: Deflection where stage 5 ends and the next starts, eq (8); strictly increasing (unused beyond the number of stages - 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="lower_rail_stages" valueReference="68" description="Number of stages of the lower rail curve, eq (8) (project default 4: 136 kN at 40 mm, 155 kN at 0.35 m, 205 kN at 0.60 m)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lower_rail_stages" valueReference="68" description="Lower rail curve: Number of stages in use; stiffness entries and stage ends beyond it are ignored" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="6" start="4"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="lower_rail_stiffness_1" valueReference="69" description="Slope of stage 1 of the lower rail curve, eq (8) (project default; unused beyond lower_rail_stages)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lower_rail_stiffness_1" valueReference="69" description="Lower rail curve: Slope of stage 1, eq (8); stage 1 &gt; 0 (unused beyond the number of stages)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="3400000"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="lower_rail_stiffness_2" valueReference="70" description="Slope of stage 2 of the lower rail curve, eq (8) (project default; unused beyond lower_rail_stages)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lower_rail_stiffness_2" valueReference="70" description="Lower rail curve: Slope of stage 2, eq (8); stage 1 &gt; 0 (unused beyond the number of stages)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="61300"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="lower_rail_stiffness_3" valueReference="71" description="Slope of stage 3 of the lower rail curve, eq (8) (project default; unused beyond lower_rail_stages)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lower_rail_stiffness_3" valueReference="71" description="Lower rail curve: Slope of stage 3, eq (8); stage 1 &gt; 0 (unused beyond the number of stages)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="200000"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="lower_rail_stiffness_4" valueReference="72" description="Slope of stage 4 of the lower rail curve, eq (8) (project default; unused beyond lower_rail_stages)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lower_rail_stiffness_4" valueReference="72" description="Lower rail curve: Slope of stage 4, eq (8); stage 1 &gt; 0 (unused beyond the number of stages)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="1500000"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="lower_rail_stiffness_5" valueReference="73" description="Slope of stage 5 of the lower rail curve, eq (8) (project default; unused beyond lower_rail_stages)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lower_rail_stiffness_5" valueReference="73" description="Lower rail curve: Slope of stage 5, eq (8); stage 1 &gt; 0 (unused beyond the number of stages)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="lower_rail_stiffness_6" valueReference="74" description="Slope of stage 6 of the lower rail curve, eq (8) (project default; unused beyond lower_rail_stages)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lower_rail_stiffness_6" valueReference="74" description="Lower rail curve: Slope of stage 6, eq (8); stage 1 &gt; 0 (unused beyond the number of stages)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" max="1000000000" start="0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="lower_rail_stage_end_1" valueReference="75" description="Deflection where stage 1 of the lower rail ends, eq (8); strictly increasing (project default; unused beyond lower_rail_stages - 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lower_rail_stage_end_1" valueReference="75" description="Lower rail curve: Deflection where stage 1 ends and the next starts, eq (8); strictly increasing (unused beyond the number of stages - 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.04"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="lower_rail_stage_end_2" valueReference="76" description="Deflection where stage 2 of the lower rail ends, eq (8); strictly increasing (project default; unused beyond lower_rail_stages - 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lower_rail_stage_end_2" valueReference="76" description="Lower rail curve: Deflection where stage 2 ends and the next starts, eq (8); strictly increasing (unused beyond the number of stages - 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.35"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="lower_rail_stage_end_3" valueReference="77" description="Deflection where stage 3 of the lower rail ends, eq (8); strictly increasing (project default; unused beyond lower_rail_stages - 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lower_rail_stage_end_3" valueReference="77" description="Lower rail curve: Deflection where stage 3 ends and the next starts, eq (8); strictly increasing (unused beyond the number of stages - 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.6"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="lower_rail_stage_end_4" valueReference="78" description="Deflection where stage 4 of the lower rail ends, eq (8); strictly increasing (project default; unused beyond lower_rail_stages - 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lower_rail_stage_end_4" valueReference="78" description="Lower rail curve: Deflection where stage 4 ends and the next starts, eq (8); strictly increasing (unused beyond the number of stages - 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="lower_rail_stage_end_5" valueReference="79" description="Deflection where stage 5 of the lower rail ends, eq (8); strictly increasing (project default; unused beyond lower_rail_stages - 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lower_rail_stage_end_5" valueReference="79" description="Lower rail curve: Deflection where stage 5 ends and the next starts, eq (8); strictly increasing (unused beyond the number of stages - 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0"/>
     </ScalarVariable>
     <!-- index 81 -->

@@ -5,7 +5,8 @@
 //! a `#[fmi(flatten)]` field is a nested group). From the struct the derive emits the variable
 //! table (names, types, causality, start values, ranges, units, the `///` doc as the
 //! description), the reading from and writing to an `fmi2cs::Io`, `Default` from the `start`
-//! values, and the value-reference offset of every nested group.
+//! values, and the value-reference offset of every nested group. The description is the doc's
+//! first paragraph; later paragraphs document the Rust field only.
 
 use proc_macro::TokenStream;
 use proc_macro2::{Span, TokenStream as Ts};
@@ -129,7 +130,8 @@ fn field_attrs(attrs: &[Attribute]) -> syn::Result<FieldAttrs> {
     Ok(f)
 }
 
-/// The `///` doc of an item as one line (lines joined by spaces, blank lines as paragraph ends).
+/// The first paragraph of the `///` doc of an item, as one line: the variable's description.
+/// Later paragraphs (after a blank `///` line) document the Rust field only.
 fn doc_text(attrs: &[Attribute]) -> String {
     let mut lines = Vec::new();
     for attr in attrs.iter().filter(|a| a.path().is_ident("doc")) {
@@ -145,7 +147,8 @@ fn doc_text(attrs: &[Attribute]) -> String {
     }
     lines
         .iter()
-        .filter(|l| !l.is_empty())
+        .skip_while(|l| l.is_empty())
+        .take_while(|l| !l.is_empty())
         .cloned()
         .collect::<Vec<_>>()
         .join(" ")

@@ -54,7 +54,8 @@
 //! range the FMI layer enforces), `unit` (SI, as in the modelDescription), `name` (when the FMI
 //! name is not the field name), `causality`, `variability`, and `flatten` with an optional
 //! `prefix` for a nested group (its variables are named `<prefix><name>`; its `///` doc heads the
-//! nested descriptions). The `///` doc of a field is the variable's description; in an array
+//! nested descriptions). The first paragraph of a field's `///` doc is the variable's description (later
+//! paragraphs document the Rust field only); in an array
 //! field's doc, `{i}` stands for the element's number (1-based). Field types: `f64` (Real),
 //! `i32` and `usize` (Integer), `bool` (Boolean), arrays of these, and nested groups.
 

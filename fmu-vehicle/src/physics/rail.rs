@@ -11,14 +11,21 @@ pub const MAX_STAGES: usize = 6;
 /// deflection `stage_end[j]`; the last stage is open-ended. The force is continuous across the
 /// stage ends (each stage starts at the force the previous one ended with), which is exactly the
 /// offset term `F_ij` of eqs (8b)-(8e).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+///
+/// As FMU parameters (nested in the vehicle's, with the prefix `upper_rail_` or `lower_rail_`)
+/// the curve is `<prefix>stages`, `<prefix>stiffness_1..6` and `<prefix>stage_end_1..5`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, fmi2cs::Variables)]
+#[fmi(parameter)]
 pub struct RailCurve {
-    /// Number of stages in use, 1..=6. Stiffness entries and stage ends beyond it are ignored.
+    /// Number of stages in use; stiffness entries and stage ends beyond it are ignored
+    #[fmi(min = 1, max = 6)]
     pub stages: usize,
-    /// Slope of each stage, N/m. `stiffness[0] > 0`; the others `>= 0`.
+    /// Slope of stage {i}, eq (8); stage 1 > 0 (unused beyond the number of stages)
+    #[fmi(unit = "N/m", min = 0.0, max = 1e9)]
     pub stiffness: [f64; MAX_STAGES],
-    /// Deflection at which stage `j` ends and stage `j + 1` starts, m. The first `stages - 1`
-    /// entries must be positive and strictly increasing.
+    /// Deflection where stage {i} ends and the next starts, eq (8); strictly increasing (unused
+    /// beyond the number of stages - 1)
+    #[fmi(unit = "m", min = 0.0, max = 10.0)]
     pub stage_end: [f64; MAX_STAGES - 1],
 }
 

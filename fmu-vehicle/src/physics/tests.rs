@@ -11,6 +11,7 @@ use super::{Inputs, Vehicle, VehicleParams};
 /// Returns (max |energy residual|, min rear tyre load, rear wheels lifted at some point).
 fn crash(misprints: Misprints) -> (f64, f64, bool) {
     let params = VehicleParams {
+        v0: 16.1,
         barrier_distance: 0.01,
         ..VehicleParams::default()
     };
@@ -98,7 +99,11 @@ fn misprint_2_tyre_loads_are_clamped_and_the_rear_wheels_lift() {
 /// the opposite sign.
 #[test]
 fn misprint_3_lower_rail_deflection_matches_its_moment_arm() {
-    let p = VehicleParams::default();
+    // The barrier at the rail tips (deflection 0 at x = 0), as in the validation run.
+    let p = VehicleParams {
+        barrier_distance: 0.0,
+        ..VehicleParams::default()
+    };
     for &theta in &[-0.2, -0.05, 0.0, 0.03, 0.1, 0.3] {
         let (d1, d2) = rail_arms(&p, theta);
         let du = derivative(|t| rail_deflections(&p, 0.3, t, false).0, theta);
