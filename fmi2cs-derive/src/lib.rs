@@ -301,6 +301,9 @@ fn expand(input: &DeriveInput) -> syn::Result<Ts> {
     let mut write = Vec::new();
     let mut defaults = Vec::new();
     let mut offsets = Vec::new();
+    // For an input group of Reals: reading the inputs' first time derivatives instead.
+    let mut derivs = Vec::new();
+    let mut all_real = sattrs.kind == Kind::Input;
     for field in &fields.named {
         let fid = field.ident.as_ref().expect("named field");
         let fa = field_attrs(&field.attrs)?;
@@ -337,6 +340,7 @@ fn expand(input: &DeriveInput) -> syn::Result<Ts> {
                     }
                 });
                 read.push(quote!(#fid: <#ty as ::fmi2cs::Variables>::read(io, base + #off)));
+                all_real = false;
                 write.push(quote!(::fmi2cs::Variables::write(&self.#fid, io, base + #off)));
                 let upper = upper_ident(fid);
                 let doc = format!("Value reference of the first variable of `{fid}`.");
@@ -380,6 +384,10 @@ fn expand(input: &DeriveInput) -> syn::Result<Ts> {
                     });
                     let r = read_one(*s, quote!(base + #off + i));
                     read.push(quote!(#fid: ::core::array::from_fn(|i| #r)));
+                    all_real &= matches!(s, Scalar::Real);
+                    derivs.push(quote!(#fid: ::core::array::from_fn(|i| {
+                        io.derivative((base + #off + i) as ::fmi2cs::ValueRef)
+                    })));
                     let w = write_one(*s, quote!(base + #off + i), quote!(self.#fid[i]));
                     write.push(quote!(for i in 0..(#len) { #w; }));
                     count = quote!(#count + (#len));
@@ -396,6 +404,8 @@ fn expand(input: &DeriveInput) -> syn::Result<Ts> {
                     });
                     let r = read_one(*s, quote!(base + #off));
                     read.push(quote!(#fid: #r));
+                    all_real &= matches!(s, Scalar::Real);
+                    derivs.push(quote!(#fid: io.derivative((base + #off) as ::fmi2cs::ValueRef)));
                     let w = write_one(*s, quote!(base + #off), quote!(self.#fid));
                     write.push(quote!(#w));
                     count = quote!(#count + 1);
@@ -420,6 +430,17 @@ fn expand(input: &DeriveInput) -> syn::Result<Ts> {
         quote! {
             fn defaults() -> ::core::option::Option<Self> {
                 ::core::option::Option::Some(::core::default::Default::default())
+            }
+        }
+    } else {
+        quote!()
+    };
+    let derivatives_fn = if all_real {
+        quote! {
+            /// The first time derivatives of these inputs, as the master set them with
+            /// `fmi2SetRealInputDerivatives` (0 where it set none), in the shape of the inputs.
+            pub fn read_derivatives(io: &::fmi2cs::Io, base: usize) -> Self {
+                Self { #(#derivs),* }
             }
         }
     } else {
@@ -465,6 +486,7 @@ fn expand(input: &DeriveInput) -> syn::Result<Ts> {
 
         impl #impl_g #ident #ty_g #where_g {
             #(#offsets)*
+            #derivatives_fn
         }
 
         #default_impl
