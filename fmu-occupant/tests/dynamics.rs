@@ -340,18 +340,7 @@ fn crash_run(dt: f64) -> [f64; 6] {
     let comm = 1e-3;
     for k in 0..300 {
         let t = k as f64 * comm;
-        let m = traj.at(t);
-        let n = traj.at(t + comm);
-        let rate = VehicleMotion {
-            x: (n.x - m.x) / comm,
-            v: (n.v - m.v) / comm,
-            z: (n.z - m.z) / comm,
-            z_dot: (n.z_dot - m.z_dot) / comm,
-            z_ddot: (n.z_ddot - m.z_ddot) / comm,
-            theta: (n.theta - m.theta) / comm,
-            theta_dot: (n.theta_dot - m.theta_dot) / comm,
-            theta_ddot: (n.theta_ddot - m.theta_ddot) / comm,
-        };
+        let (m, rate) = traj.secant(t, comm);
         occ.advance(&m, &rate, comm).unwrap();
     }
     let (q, qd) = (occ.q(), occ.qdot());

@@ -22,22 +22,6 @@ fn crash_motion() -> Trajectory {
     }
 }
 
-/// Rates that make `start + s · rate` hit the trajectory at both step ends.
-fn secant(traj: &Trajectory, t: f64, h: f64) -> (VehicleMotion, VehicleMotion) {
-    let (a, b) = (traj.at(t), traj.at(t + h));
-    let rate = VehicleMotion {
-        x: (b.x - a.x) / h,
-        v: (b.v - a.v) / h,
-        z: (b.z - a.z) / h,
-        z_dot: (b.z_dot - a.z_dot) / h,
-        z_ddot: (b.z_ddot - a.z_ddot) / h,
-        theta: (b.theta - a.theta) / h,
-        theta_dot: (b.theta_dot - a.theta_dot) / h,
-        theta_ddot: (b.theta_ddot - a.theta_ddot) / h,
-    };
-    (a, rate)
-}
-
 fn output_bits(o: &Outputs) -> Vec<u64> {
     serde_json::to_value(o)
         .unwrap()
@@ -59,7 +43,7 @@ fn serde_round_trip_continues_bit_identically() {
     };
     let mut a = Occupant::new(params, &traj.at(0.0)).unwrap();
     for k in 0..57 {
-        let (m, r) = secant(&traj, k as f64 * h, h);
+        let (m, r) = traj.secant(k as f64 * h, h);
         a.advance(&m, &r, h).unwrap();
     }
     let json = serde_json::to_string(&a).unwrap();
@@ -67,7 +51,7 @@ fn serde_round_trip_continues_bit_identically() {
     assert_eq!(a, b, "restored state differs");
     assert_eq!(serde_json::to_string(&b).unwrap(), json);
     for k in 57..150 {
-        let (m, r) = secant(&traj, k as f64 * h, h);
+        let (m, r) = traj.secant(k as f64 * h, h);
         a.advance(&m, &r, h).unwrap();
         b.advance(&m, &r, h).unwrap();
         assert_eq!(

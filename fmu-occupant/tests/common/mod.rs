@@ -74,6 +74,23 @@ impl Trajectory {
             theta_ddot: -self.th_amp * self.th_w * self.th_w * st,
         }
     }
+
+    /// The motion at `t` and the rates that make `start + s · rate` hit the
+    /// trajectory at both ends of the step `[t, t + h]` (linear interpolation).
+    pub fn secant(&self, t: f64, h: f64) -> (VehicleMotion, VehicleMotion) {
+        let (a, b) = (self.at(t), self.at(t + h));
+        let rate = VehicleMotion {
+            x: (b.x - a.x) / h,
+            v: (b.v - a.v) / h,
+            z: (b.z - a.z) / h,
+            z_dot: (b.z_dot - a.z_dot) / h,
+            z_ddot: (b.z_ddot - a.z_ddot) / h,
+            theta: (b.theta - a.theta) / h,
+            theta_dot: (b.theta_dot - a.theta_dot) / h,
+            theta_ddot: (b.theta_ddot - a.theta_ddot) / h,
+        };
+        (a, rate)
+    }
 }
 
 /// Test-side body CG positions (X, Y) in the road frame. The lower body slides
