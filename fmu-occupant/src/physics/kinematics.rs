@@ -1,0 +1,173 @@
+//! Kinematics of the occupant: the prescribed vehicle motion ([`VehicleMotion`]), the
+//! belt stretches, their rates and the belt forces (eqs 22a, 22b), and the absolute
+//! positions, velocities and accelerations of the three body CGs (eqs 17-19, heave
+//! included).
+
+use super::params::OccupantParams;
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// Motion of the vehicle CG, SI units: `x` forward, `z` up (from static
+/// equilibrium), `theta` pitch, positive nose-down.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct VehicleMotion {
+    /// Longitudinal position, m.
+    pub x: f64,
+    /// Longitudinal velocity, m/s.
+    pub v: f64,
+    /// Heave displacement, m.
+    pub z: f64,
+    /// Heave velocity, m/s.
+    pub z_dot: f64,
+    /// Heave acceleration, m/s².
+    pub z_ddot: f64,
+    /// Pitch angle, rad.
+    pub theta: f64,
+    /// Pitch rate, rad/s.
+    pub theta_dot: f64,
+    /// Pitch acceleration, rad/s².
+    pub theta_ddot: f64,
+}
+
+impl VehicleMotion {
+    /// `self + s · rate`, componentwise (linear extrapolation of the inputs).
+    pub fn advanced(&self, rate: &VehicleMotion, s: f64) -> VehicleMotion {
+        VehicleMotion {
+            x: self.x + s * rate.x,
+            v: self.v + s * rate.v,
+            z: self.z + s * rate.z,
+            z_dot: self.z_dot + s * rate.z_dot,
+            z_ddot: self.z_ddot + s * rate.z_ddot,
+            theta: self.theta + s * rate.theta,
+            theta_dot: self.theta_dot + s * rate.theta_dot,
+            theta_ddot: self.theta_ddot + s * rate.theta_ddot,
+        }
+    }
+
+    pub(super) fn is_finite(&self) -> bool {
+        [
+            self.x,
+            self.v,
+            self.z,
+            self.z_dot,
+            self.z_ddot,
+            self.theta,
+            self.theta_dot,
+            self.theta_ddot,
+        ]
+        .iter()
+        .all(|c| c.is_finite())
+    }
+}
+
+/// Belt stretches `(δ1, δ2)` (eqs 22a, 22b), m.
+pub fn belt_stretch(p: &OccupantParams, q: &Vector3<f64>, m: &VehicleMotion) -> (f64, f64) {
+    let d1 = q[0] - m.x;
+    let d2 = d1 + p.l4 * q[1].sin() - p.l5 * (p.gamma.sin() - (p.gamma - m.theta).sin());
+    (d1, d2)
+}
+
+/// Belt stretch rates `(δ̇1, δ̇2)`, m/s.
+pub fn belt_stretch_rate(
+    p: &OccupantParams,
+    q: &Vector3<f64>,
+    qdot: &Vector3<f64>,
+    m: &VehicleMotion,
+) -> (f64, f64) {
+    let dd1 = qdot[0] - m.v;
+    let dd2 = dd1 + p.l4 * qdot[1] * q[1].cos() - p.l5 * m.theta_dot * (p.gamma - m.theta).cos();
+    (dd1, dd2)
+}
+
+/// Belt forces `(lower, upper)`: spring plus damper force, N, positive when the
+/// belt holds the occupant back.
+pub fn belt_forces(
+    p: &OccupantParams,
+    q: &Vector3<f64>,
+    qdot: &Vector3<f64>,
+    m: &VehicleMotion,
+) -> (f64, f64) {
+    let (d1, d2) = belt_stretch(p, q, m);
+    let (dd1, dd2) = belt_stretch_rate(p, q, qdot, m);
+    (
+        p.belt_stiffness_lower() * (d1 - p.slack_lower) + p.belt_damping_lower() * dd1,
+        p.belt_stiffness_upper() * (d2 - p.slack_upper) + p.belt_damping_upper() * dd2,
+    )
+}
+
+/// Absolute positions `(X, Y)` of the lower-, middle- and upper-body CGs, m: X is
+/// the longitudinal position in the road frame, Y the height above the static
+/// height of the vehicle CG (heave included).
+pub fn body_positions(p: &OccupantParams, q: &Vector3<f64>, m: &VehicleMotion) -> [(f64, f64); 3] {
+    let phi1 = p.beta - m.theta;
+    let p1 = (q[0] - p.l1 * phi1.sin(), m.z + p.l1 * phi1.cos());
+    let (s2, c2) = q[1].sin_cos();
+    let (s3, c3) = q[2].sin_cos();
+    let p2 = (p1.0 + 0.5 * p.l2 * s2, p1.1 + 0.5 * p.l2 * c2);
+    let p3 = (
+        p1.0 + p.l2 * s2 + 0.5 * p.l3 * s3,
+        p1.1 + p.l2 * c2 + 0.5 * p.l3 * c3,
+    );
+    [p1, p2, p3]
+}
+
+/// Absolute velocities of the three body CGs.
+pub(super) fn velocities(
+    p: &OccupantParams,
+    q: &Vector3<f64>,
+    qdot: &Vector3<f64>,
+    m: &VehicleMotion,
+) -> [(f64, f64); 3] {
+    let phi1 = p.beta - m.theta;
+    let v1 = (
+        qdot[0] + p.l1 * m.theta_dot * phi1.cos(),
+        m.z_dot + p.l1 * m.theta_dot * phi1.sin(),
+    );
+    let (s2, c2) = q[1].sin_cos();
+    let (s3, c3) = q[2].sin_cos();
+    let (w2, w3) = (qdot[1], qdot[2]);
+    let v2 = (v1.0 + 0.5 * p.l2 * w2 * c2, v1.1 - 0.5 * p.l2 * w2 * s2);
+    let v3 = (
+        v1.0 + p.l2 * w2 * c2 + 0.5 * p.l3 * w3 * c3,
+        v1.1 - p.l2 * w2 * s2 - 0.5 * p.l3 * w3 * s3,
+    );
+    [v1, v2, v3]
+}
+
+/// Absolute accelerations of the three body CGs (kinematic, gravity not included).
+pub(super) fn cg_accelerations(
+    p: &OccupantParams,
+    q: &Vector3<f64>,
+    qdot: &Vector3<f64>,
+    qddot: &Vector3<f64>,
+    m: &VehicleMotion,
+) -> [(f64, f64); 3] {
+    let phi1 = p.beta - m.theta;
+    let (sp, cp) = phi1.sin_cos();
+    let thd2 = m.theta_dot * m.theta_dot;
+    let a1 = (
+        qddot[0] + p.l1 * (m.theta_ddot * cp + thd2 * sp),
+        m.z_ddot + p.l1 * (m.theta_ddot * sp - thd2 * cp),
+    );
+    let (s2, c2) = q[1].sin_cos();
+    let (s3, c3) = q[2].sin_cos();
+    let (w2, w3) = (qdot[1], qdot[2]);
+    let (e2, e3) = (qddot[1], qddot[2]);
+    // unit-rod tip acceleration for angle t, rate w, angular acceleration e
+    let tip2 = (e2 * c2 - w2 * w2 * s2, -e2 * s2 - w2 * w2 * c2);
+    let tip3 = (e3 * c3 - w3 * w3 * s3, -e3 * s3 - w3 * w3 * c3);
+    let a2 = (a1.0 + 0.5 * p.l2 * tip2.0, a1.1 + 0.5 * p.l2 * tip2.1);
+    let a3 = (
+        a1.0 + p.l2 * tip2.0 + 0.5 * p.l3 * tip3.0,
+        a1.1 + p.l2 * tip2.1 + 0.5 * p.l3 * tip3.1,
+    );
+    [a1, a2, a3]
+}
+
+/// Longitudinal position of the upper-body CG in the road frame, m (eq 19b).
+pub(super) fn longitudinal_upper_cg(p: &OccupantParams, q: &Vector3<f64>, theta: f64) -> f64 {
+    // eq (19b)
+    q[0] + p.l1 * (p.beta.sin() - (p.beta - theta).sin())
+        + p.l2 * q[1].sin()
+        + 0.5 * p.l3 * q[2].sin()
+}
