@@ -1,7 +1,7 @@
 //! Equations of motion `A(q) q̈ = F(q, q̇, t)` (eqs 26b, 26e-26g, corrected), their
 //! solution for the accelerations, and the model linearised about the upright posture.
 
-use super::kinematics::{belt_stretch, belt_stretch_rate, VehicleMotion};
+use super::kinematics::{belt_forces, VehicleMotion};
 use super::params::OccupantParams;
 use nalgebra::{Matrix3, Vector3};
 
@@ -42,10 +42,7 @@ pub fn rhs(
     let s3 = t3.sin();
     let s23 = (t2 - t3).sin();
 
-    let (d1, d2) = belt_stretch(p, q, m);
-    let (dd1, dd2) = belt_stretch_rate(p, q, qdot, m);
-    let f_lower = p.belt_stiffness_lower() * (d1 - p.slack_lower) + p.belt_damping_lower() * dd1;
-    let f_upper = p.belt_stiffness_upper() * (d2 - p.slack_upper) + p.belt_damping_upper() * dd2;
+    let (f_lower, f_upper) = belt_forces(p, q, qdot, m);
 
     let thd2 = thd * thd;
     let f11 = -mt * p.l1 * (thdd * phi1.cos() + thd2 * phi1.sin())
