@@ -19,6 +19,6 @@ pub use rail::{RailCurve, RailState, MAX_STAGES};
 /// position `x` and pitch `theta`: a rail touches the barrier when its travel reaches
 /// `barrier_distance`. Used to place the barrier where the first rail touches at a given time.
 pub fn rail_tip_travel(p: &VehicleParams, x: f64, theta: f64) -> (f64, f64) {
-    let (u, l) = model::rail_deflections(p, x, theta, false);
+    let (u, l) = model::rail_deflections(p, x, theta);
     (u + p.barrier_distance, l + p.barrier_distance)
 }

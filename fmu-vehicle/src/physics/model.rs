@@ -127,19 +127,35 @@ pub struct Outputs {
     pub energy_residual: f64,
 }
 
-/// Switches that reproduce the printed (uncorrected) equations, for tests that show each
-/// correction matters. Not part of the state; never set outside tests.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub(crate) struct Misprints {
-    /// Eqs (4)-(5) as printed: F_z = static + F_S (only the friction load is affected).
-    pub tyre_load_printed: bool,
-    /// No lift-off: the road may pull the wheels down (tyre loads may go negative).
-    pub tyre_load_unclamped: bool,
-    /// Eq (9b) as printed (both signs flipped).
-    pub lower_rail_printed: bool,
-    /// Eq (12) as printed: suspension arms l_f, l_r instead of l_f cos θ, l_r cos θ.
-    pub susp_arm_small_angle: bool,
+/// The force laws the force evaluation is generic over. The default methods are the corrected
+/// equations, and production code instantiates only [`Corrected`], so they inline into the
+/// evaluation with no run-time switch. The tests implement the trait for the printed forms of
+/// the equations, written in the test code, to show that each correction matters.
+pub(crate) trait Equations {
+    /// Rail tip deflections (upper, lower), eqs (9a), (9b); see [`rail_deflections`].
+    fn rail_deflections(p: &VehicleParams, x: f64, theta: f64) -> (f64, f64) {
+        rail_deflections(p, x, theta)
+    }
+    /// Suspension moment arms (front, rear), eq (12); see [`suspension_arms`].
+    fn suspension_arms(p: &VehicleParams, theta: f64) -> (f64, f64) {
+        suspension_arms(p, theta)
+    }
+    /// Whether a wheel with vertical tyre load `load`, N, leaves the road: the road can only
+    /// push.
+    fn lifts_off(load: f64) -> bool {
+        load < 0.0
+    }
+    /// Vertical load the friction law uses at an axle with tyre load `load` and static load
+    /// `static_load`, N: eqs (4)-(5) corrected, the tyre load itself.
+    fn friction_load(_static_load: f64, load: f64) -> f64 {
+        load
+    }
 }
+
+/// The corrected equations: the only [`Equations`] outside the tests.
+pub(crate) struct Corrected;
+
+impl Equations for Corrected {}
 
 /// Suspension state of one axle.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -163,8 +179,6 @@ struct Eval {
     tyre_torque: [f64; 2],
     brake_force: [f64; 2],
     tyre_load: [f64; 2],
-    /// Vertical load the friction law used (differs from `tyre_load` only under misprints).
-    friction_load: [f64; 2],
     rail_deflection: [f64; 2],
     rail_force: [f64; 2],
     /// Inputs the evaluation used.
@@ -191,16 +205,12 @@ struct Energy {
 
 /// Rail tip deflections (upper, lower) at CG position `x` and pitch `theta`, m; 0 when the tip
 /// is just at the barrier. The tips are `l_front` ahead of the CG, `e_upper` above and
-/// `e_lower` below it; `printed` uses eq (9b) exactly as printed.
-pub(crate) fn rail_deflections(p: &VehicleParams, x: f64, theta: f64, printed: bool) -> (f64, f64) {
+/// `e_lower` below it (eqs 9a, 9b, corrected).
+pub(crate) fn rail_deflections(p: &VehicleParams, x: f64, theta: f64) -> (f64, f64) {
     let (s, c) = theta.sin_cos();
     let gap = x - p.barrier_distance;
     let upper = gap + p.l_front * (c - 1.0) + p.e_upper * s;
-    let lower = if printed {
-        gap + p.l_front * (1.0 - c) + p.e_lower * s
-    } else {
-        gap + p.l_front * (c - 1.0) - p.e_lower * s
-    };
+    let lower = gap + p.l_front * (c - 1.0) - p.e_lower * s;
     (upper, lower)
 }
 
@@ -217,14 +227,10 @@ pub(crate) fn suspension_deflections(p: &VehicleParams, z: f64, theta: f64) -> (
 }
 
 /// Suspension moment arms (front, rear), m: a vertical force N up on the body at the front
-/// axle gives the pitch moment -N arm_f, at the rear +N arm_r. `small_angle` = printed eq (12).
-pub(crate) fn suspension_arms(p: &VehicleParams, theta: f64, small_angle: bool) -> (f64, f64) {
-    if small_angle {
-        (p.l_front, p.l_rear)
-    } else {
-        let c = theta.cos();
-        (p.l_front * c, p.l_rear * c)
-    }
+/// axle gives the pitch moment -N arm_f, at the rear +N arm_r (eq 12, corrected).
+pub(crate) fn suspension_arms(p: &VehicleParams, theta: f64) -> (f64, f64) {
+    let c = theta.cos();
+    (p.l_front * c, p.l_rear * c)
 }
 
 /// Tyre friction law, eq (3b); odd in the slip.
@@ -270,8 +276,6 @@ pub struct Vehicle {
     eval: Eval,
     energy: Energy,
     energy_initial: f64,
-    #[serde(skip)]
-    misprints: Misprints,
 }
 
 impl Vehicle {
@@ -291,7 +295,6 @@ impl Vehicle {
             eval: Eval::default(),
             energy: Energy::default(),
             energy_initial: 0.0,
-            misprints: Misprints::default(),
             params,
         };
         vehicle.reset_initial_state();
@@ -301,7 +304,7 @@ impl Vehicle {
     /// Evaluates the forces at the current state and takes the current energy as the initial one.
     fn reset_initial_state(&mut self) {
         let vel = self.velocities();
-        self.evaluate(&Inputs::default(), vel);
+        self.evaluate::<Corrected>(&Inputs::default(), vel);
         self.energy_initial = self.kinetic_energy() + self.potential_energy();
     }
 
@@ -331,6 +334,11 @@ impl Vehicle {
     /// remainder below 1e-9 internal steps (float error in `h`) is treated as zero, so a step
     /// that is a multiple of `internal_step` runs whole sub-steps only.
     pub fn advance(&mut self, inputs: &Inputs, h: f64) {
+        self.advance_with::<Corrected>(inputs, h);
+    }
+
+    /// [`Vehicle::advance`] with the force laws `E` (the tests run printed forms through it).
+    pub(crate) fn advance_with<E: Equations>(&mut self, inputs: &Inputs, h: f64) {
         if !(h > 0.0 && h.is_finite()) {
             return;
         }
@@ -338,7 +346,7 @@ impl Vehicle {
         if inputs != self.eval.inputs {
             // The forces at the start of the step must see the new inputs.
             let vel = self.eval.velocities;
-            self.evaluate(&inputs, vel);
+            self.evaluate::<E>(&inputs, vel);
         }
         let dt = self.params.internal_step;
         let mut n = (h / dt).floor();
@@ -353,16 +361,16 @@ impl Vehicle {
         let t_end = self.time + h;
         let n = n as u64;
         for _ in 0..n {
-            self.step(&inputs, dt);
+            self.step::<E>(&inputs, dt);
         }
         if rest > 0.0 {
-            self.step(&inputs, rest);
+            self.step::<E>(&inputs, rest);
         }
         self.time = t_end;
     }
 
     /// One kick-drift-kick (velocity-Verlet, i.e. central-difference) step of length `h`.
-    fn step(&mut self, inputs: &Inputs, h: f64) {
+    fn step<E: Equations>(&mut self, inputs: &Inputs, h: f64) {
         let start = self.velocities();
         self.kick(inputs, 0.5 * h);
         // Drift.
@@ -398,7 +406,7 @@ impl Vehicle {
                 extrapolated
             };
         }
-        self.evaluate(inputs, vel);
+        self.evaluate::<E>(inputs, vel);
         self.kick(inputs, 0.5 * h);
         for v in self.vel.iter_mut().chain(self.omega.iter_mut()) {
             flush(v);
@@ -446,10 +454,10 @@ impl Vehicle {
     }
 
     /// Computes all forces at the current positions with the given velocities and inputs, and
-    /// updates the discrete state (rail history, first contact, wheel lift-off).
-    fn evaluate(&mut self, inputs: &Inputs, vel: [f64; 5]) {
+    /// updates the discrete state (rail history, first contact, wheel lift-off), with the force
+    /// laws `E`.
+    fn evaluate<E: Equations>(&mut self, inputs: &Inputs, vel: [f64; 5]) {
         let p = &self.params;
-        let mis = self.misprints;
         let [x, z, theta] = self.pos;
         let [v, z_dot, theta_dot, omega_f, omega_r] = vel;
         let mut ev = Eval {
@@ -459,7 +467,7 @@ impl Vehicle {
         };
 
         // Rails (eqs 8, 9, 13, 14).
-        let (du, dl) = rail_deflections(p, x, theta, mis.lower_rail_printed);
+        let (du, dl) = E::rail_deflections(p, x, theta);
         if self.contact_x.is_none() && du.max(dl) > 0.0 {
             self.contact_x = Some(x - du.max(dl));
         }
@@ -482,13 +490,13 @@ impl Vehicle {
             z_dot - p.l_front * cos_t * theta_dot,
             z_dot + p.l_rear * cos_t * theta_dot,
         ];
-        let (arm_f, arm_r) = suspension_arms(p, theta, mis.susp_arm_small_angle);
+        let (arm_f, arm_r) = E::suspension_arms(p, theta);
         let pitch_dir = [-arm_f, arm_r];
         ev.conservative[1] = -p.mass * p.gravity;
         let mut friction_load = [0.0; 2];
         for k in 0..2 {
             let axle = &mut self.axles[k];
-            if axle.lifted && (mis.tyre_load_unclamped || defl[k] < axle.travel) {
+            if axle.lifted && defl[k] < axle.travel {
                 axle.lifted = false; // the body came down onto the hanging wheel
             }
             if axle.lifted {
@@ -499,7 +507,7 @@ impl Vehicle {
             let damper = -damp[k] * defl_rate[k];
             let active = actuator_force(p, inputs.active(k), defl[k]);
             let load = spring + damper + active;
-            if load < 0.0 && !mis.tyre_load_unclamped {
+            if E::lifts_off(load) {
                 axle.lifted = true;
                 continue;
             }
@@ -510,11 +518,7 @@ impl Vehicle {
             ev.actuator[1] += active;
             ev.actuator[2] += active * pitch_dir[k];
             ev.tyre_load[k] = load;
-            friction_load[k] = if mis.tyre_load_printed {
-                (2.0 * statics[k] - load).max(0.0)
-            } else {
-                load
-            };
+            friction_load[k] = E::friction_load(statics[k], load);
         }
 
         // Tyre longitudinal forces (eqs 1-3), front ones off once the wheels meet the barrier.
@@ -532,7 +536,6 @@ impl Vehicle {
             total += force;
         }
         ev.tyre = [-total, 0.0, total * (z + p.cg_height)];
-        ev.friction_load = friction_load;
         self.eval = ev;
     }
 
@@ -613,19 +616,6 @@ impl Vehicle {
             energy_initial: self.energy_initial,
             energy_residual: imbalance / self.energy_initial.max(1.0),
         }
-    }
-
-    /// Test hook: switch on printed forms of the equations.
-    #[cfg(test)]
-    pub(crate) fn set_misprints(&mut self, misprints: Misprints) {
-        self.misprints = misprints;
-        self.reset_initial_state();
-    }
-
-    /// Test hook: the vertical loads the friction law used at the last evaluation.
-    #[cfg(test)]
-    pub(crate) fn friction_loads(&self) -> [f64; 2] {
-        self.eval.friction_load
     }
 
     /// Test hook: start with a pitch rate (the energy balance then starts from this state).
