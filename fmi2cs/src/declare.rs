@@ -97,7 +97,12 @@ pub trait Variables: Sized {
         for (vr, var) in table.iter().enumerate() {
             let value = io.raw(vr);
             if !value.is_finite() {
-                return Err(format!("{} = {} is not a finite number", var.name, value));
+                return Err(format!(
+                    "{} = {} is not a finite number; allowed range {}",
+                    var.name,
+                    value,
+                    var.range_text()
+                ));
             }
             var.check_range(value)?;
         }

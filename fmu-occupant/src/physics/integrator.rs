@@ -11,54 +11,118 @@ use super::params::OccupantParams;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-/// Output values of the occupant model at the current time.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+/// Output values of the occupant model at the current time: the FMU's outputs, in
+/// value-reference order.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, fmi2cs::Variables)]
+#[fmi(output)]
 pub struct Outputs {
+    /// Lower-body absolute longitudinal position
+    ///
     /// Lower-body longitudinal position, m.
+    #[fmi(unit = "m")]
     pub x1: f64,
+    /// Lower-body velocity
+    ///
     /// Lower-body velocity, m/s.
+    #[fmi(unit = "m/s")]
     pub x1_dot: f64,
+    /// Lower-body acceleration
+    ///
     /// Lower-body acceleration, m/s².
+    #[fmi(unit = "m/s2")]
     pub x1_ddot: f64,
+    /// Middle-body angle from the vertical (forward positive)
+    ///
     /// Middle-body angle from the vertical, rad.
+    #[fmi(unit = "rad")]
     pub theta2: f64,
+    /// Middle-body angular rate
+    ///
     /// Middle-body angular rate, rad/s.
+    #[fmi(unit = "rad/s")]
     pub theta2_dot: f64,
+    /// Middle-body angular acceleration
+    ///
     /// Middle-body angular acceleration, rad/s².
+    #[fmi(unit = "rad/s2")]
     pub theta2_ddot: f64,
+    /// Upper-body (head and neck) angle from the vertical (forward positive)
+    ///
     /// Upper-body angle from the vertical, rad.
+    #[fmi(unit = "rad")]
     pub theta3: f64,
+    /// Upper-body angular rate
+    ///
     /// Upper-body angular rate, rad/s.
+    #[fmi(unit = "rad/s")]
     pub theta3_dot: f64,
+    /// Upper-body angular acceleration
+    ///
     /// Upper-body angular acceleration, rad/s².
+    #[fmi(unit = "rad/s2")]
     pub theta3_ddot: f64,
+    /// Relative angle theta3 - theta2
+    ///
     /// Neck angle θ3 - θ2, rad.
+    #[fmi(unit = "rad")]
     pub neck_angle: f64,
+    /// Relative angular acceleration theta3'' - theta2''
+    ///
     /// Neck angular acceleration θ̈3 - θ̈2, rad/s².
+    #[fmi(unit = "rad/s2")]
     pub neck_angle_ddot: f64,
-    /// Lower-body displacement relative to the vehicle, x1 - x (= lower belt
-    /// stretch δ1), m.
+    /// Lower-body displacement relative to the vehicle, x1 - x (the lower belt stretch)
+    ///
+    /// Lower-body displacement relative to the vehicle, x1 - x (= lower belt stretch δ1), m.
+    #[fmi(unit = "m")]
     pub lower_body_displacement: f64,
+    /// Upper belt stretch (eq 22b)
+    ///
     /// Upper belt stretch δ2 (eq 22b), m.
+    #[fmi(unit = "m")]
     pub upper_belt_stretch: f64,
-    /// Forward travel of the upper-body CG relative to the vehicle CG translation,
-    /// `X_m3(t) - X_m3(0) - (x(t) - x(0))`, m.
+    /// Forward travel of the upper-body CG relative to the vehicle CG translation since the start
+    ///
+    /// Forward travel of the upper-body CG relative to the vehicle CG translation, `X_m3(t) -
+    /// X_m3(0) - (x(t) - x(0))`, m.
+    #[fmi(unit = "m")]
     pub head_displacement: f64,
+    /// Lower belt spring + damper force, positive when restraining
+    ///
     /// Lower belt spring + damper force, N, positive when holding the occupant back.
+    #[fmi(unit = "N")]
     pub belt_force_lower: f64,
+    /// Upper belt spring + damper force, positive when restraining
+    ///
     /// Upper belt spring + damper force, N, positive when holding the occupant back.
+    #[fmi(unit = "N")]
     pub belt_force_upper: f64,
-    /// Magnitude of the absolute acceleration of the upper-body CG (heave included,
-    /// gravity not), m/s².
+    /// Resultant absolute acceleration of the upper-body CG (vehicle heave included, gravity not)
+    ///
+    /// Magnitude of the absolute acceleration of the upper-body CG (heave included, gravity not),
+    /// m/s².
+    #[fmi(unit = "m/s2")]
     pub head_acceleration: f64,
-    /// Magnitude of the absolute acceleration of the middle-body CG (heave
-    /// included, gravity not), m/s².
+    /// Resultant absolute acceleration of the middle-body CG (vehicle heave included, gravity not)
+    ///
+    /// Magnitude of the absolute acceleration of the middle-body CG (heave included, gravity not),
+    /// m/s².
+    #[fmi(unit = "m/s2")]
     pub chest_acceleration: f64,
+    /// Occupant kinetic energy E (eq 20, corrected)
+    ///
     /// Kinetic energy E, J.
+    #[fmi(unit = "J")]
     pub energy_kinetic: f64,
+    /// Occupant potential energy V (eq 21, heave included)
+    ///
     /// Potential energy V (eq 21), J.
+    #[fmi(unit = "J")]
     pub energy_potential: f64,
+    /// Energy dissipated in the belt dampers since the start
+    ///
     /// Energy dissipated in the belt dampers since the start, J.
+    #[fmi(unit = "J")]
     pub energy_dissipated: f64,
 }
 

@@ -9,23 +9,48 @@ use serde::{Deserialize, Serialize};
 
 /// Motion of the vehicle CG, SI units: `x` forward, `z` up (from static
 /// equilibrium), `theta` pitch, positive nose-down.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, fmi2cs::Variables)]
+#[fmi(input, default)]
 pub struct VehicleMotion {
+    /// Vehicle CG longitudinal position (forward positive)
+    ///
     /// Longitudinal position, m.
+    #[fmi(start = 0.0, unit = "m")]
     pub x: f64,
+    /// Vehicle CG longitudinal velocity
+    ///
     /// Longitudinal velocity, m/s.
+    #[fmi(start = 0.0, unit = "m/s")]
     pub v: f64,
+    /// Vehicle CG heave from static equilibrium (up positive)
+    ///
     /// Heave displacement, m.
+    #[fmi(start = 0.0, unit = "m")]
     pub z: f64,
+    /// Vehicle heave velocity
+    ///
     /// Heave velocity, m/s.
+    #[fmi(start = 0.0, unit = "m/s")]
     pub z_dot: f64,
+    /// Vehicle heave acceleration
+    ///
     /// Heave acceleration, m/s².
+    #[fmi(start = 0.0, unit = "m/s2")]
     pub z_ddot: f64,
+    /// Vehicle pitch angle (nose-down positive)
+    ///
     /// Pitch angle, rad.
+    #[fmi(start = 0.0, unit = "rad")]
     pub theta: f64,
+    /// Vehicle pitch rate
+    ///
     /// Pitch rate, rad/s.
+    #[fmi(start = 0.0, unit = "rad/s")]
     pub theta_dot: f64,
+    /// Vehicle pitch acceleration
+    ///
     /// Pitch acceleration, rad/s².
+    #[fmi(start = 0.0, unit = "rad/s2")]
     pub theta_ddot: f64,
 }
 
