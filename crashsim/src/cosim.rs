@@ -17,283 +17,15 @@
 //! initialization mode; outputs are propagated through the connections twice in component
 //! order (so that outputs that depend on inputs settle), and initialization mode is left.
 
-use crate::fmu::{Fmu, Instance, Ty, VarInfo};
-use crate::ssd::{System, Value};
+//! The algorithm is written once, over [`Unit`]s: [`run`] drives the plan's FMUs through the C
+//! ABI, [`run_units`] any units (the monolithic benchmark gives models called in-process).
+
+use crate::fmu::{Instance, Ty, VarInfo};
+use crate::plan::Link;
+pub use crate::plan::{Override, Overrides, Plan};
+use crate::ssd::Value;
+use crate::unit::Unit;
 use crate::Error;
-use std::collections::HashMap;
-
-/// One input and where its value comes from.
-#[derive(Clone, Debug)]
-struct Link {
-    /// Index of the source component.
-    src: usize,
-    /// Position of the source output in that component's output list.
-    src_out: usize,
-    dst_vr: u32,
-    ty: Ty,
-}
-
-/// The loaded FMUs of a system, checked against its connections.
-pub struct Plan {
-    pub names: Vec<String>,
-    pub fmus: Vec<Fmu>,
-    /// Outputs recorded for each component (all its outputs, in modelDescription order).
-    pub outputs: Vec<Vec<VarInfo>>,
-    links: Vec<Vec<Link>>,
-    /// SSD parameter bindings per component.
-    pub parameters: Vec<Vec<(String, Value)>>,
-}
-
-/// Parameter values a run sets on top of the SSD's bindings: (component, name, value).
-pub type Overrides = Vec<(String, String, Value)>;
-
-fn unit_text(u: &Option<String>) -> &str {
-    u.as_deref().unwrap_or("1")
-}
-
-impl Plan {
-    /// Loads every FMU of the system and checks every connection and parameter binding: the
-    /// variables exist, the start is an output, the end an input, types and units agree.
-    pub fn new(system: &System) -> Result<Plan, Error> {
-        let mut fmus = Vec::new();
-        for c in &system.components {
-            fmus.push(
-                Fmu::load(&c.fmu).map_err(|e| Error::new(format!("component {}: {e}", c.name)))?,
-            );
-        }
-        let names: Vec<String> = system.components.iter().map(|c| c.name.clone()).collect();
-        let index: HashMap<&str, usize> = names
-            .iter()
-            .enumerate()
-            .map(|(i, n)| (n.as_str(), i))
-            .collect();
-        let outputs: Vec<Vec<VarInfo>> = fmus
-            .iter()
-            .map(|f| {
-                f.vars
-                    .iter()
-                    .filter(|v| {
-                        v.causality == "output"
-                            && matches!(v.ty, Ty::Real | Ty::Integer | Ty::Boolean)
-                    })
-                    .cloned()
-                    .collect()
-            })
-            .collect();
-
-        let mut problems = Vec::new();
-        // Connectors declared in the SSD must exist in the FMU with that causality. For an FMU
-        // the user put in place of the SSD's (a third-party controller), only the connectors the
-        // connections use must exist: the others describe the FMU it replaces.
-        for (i, c) in system.components.iter().enumerate() {
-            let used = |name: &str| {
-                system.connections.iter().any(|k| {
-                    (k.start_element == c.name && k.start_connector == name)
-                        || (k.end_element == c.name && k.end_connector == name)
-                })
-            };
-            for (name, kind) in &c.connectors {
-                if c.replaced && !used(name) {
-                    continue;
-                }
-                match fmus[i].var(name) {
-                    None => problems.push(format!(
-                        "component {}: connector {name} ({kind}) is not a variable of {}",
-                        c.name,
-                        fmus[i].path.display()
-                    )),
-                    Some(v) if &v.causality != kind => problems.push(format!(
-                        "component {}: connector {name} is declared {kind} but the FMU's variable is {}",
-                        c.name, v.causality
-                    )),
-                    _ => {}
-                }
-            }
-        }
-        let mut links: Vec<Vec<Link>> = vec![Vec::new(); fmus.len()];
-        let mut fed: HashMap<(usize, u32), String> = HashMap::new();
-        for k in &system.connections {
-            let what = format!(
-                "connection {}.{} -> {}.{}",
-                k.start_element, k.start_connector, k.end_element, k.end_connector
-            );
-            let (Some(&s), Some(&d)) = (
-                index.get(k.start_element.as_str()),
-                index.get(k.end_element.as_str()),
-            ) else {
-                problems.push(format!(
-                    "{what}: no component named {}",
-                    if index.contains_key(k.start_element.as_str()) {
-                        &k.end_element
-                    } else {
-                        &k.start_element
-                    }
-                ));
-                continue;
-            };
-            let Some(sv) = fmus[s].var(&k.start_connector) else {
-                problems.push(format!(
-                    "{what}: {} has no variable {}",
-                    k.start_element, k.start_connector
-                ));
-                continue;
-            };
-            let Some(dv) = fmus[d].var(&k.end_connector) else {
-                problems.push(format!(
-                    "{what}: {} has no variable {}",
-                    k.end_element, k.end_connector
-                ));
-                continue;
-            };
-            if sv.causality != "output" {
-                problems.push(format!(
-                    "{what}: {}.{} has causality {}, not output",
-                    k.start_element, sv.name, sv.causality
-                ));
-                continue;
-            }
-            if dv.causality != "input" {
-                problems.push(format!(
-                    "{what}: {}.{} has causality {}, not input",
-                    k.end_element, dv.name, dv.causality
-                ));
-                continue;
-            }
-            if sv.ty != dv.ty {
-                problems.push(format!(
-                    "{what}: type {} does not match {}",
-                    sv.ty.name(),
-                    dv.ty.name()
-                ));
-                continue;
-            }
-            if sv.unit != dv.unit {
-                problems.push(format!(
-                    "{what}: unit {} does not match {}",
-                    unit_text(&sv.unit),
-                    unit_text(&dv.unit)
-                ));
-                continue;
-            }
-            if let Some(prev) = fed.insert((d, dv.vr), what.clone()) {
-                problems.push(format!("{what}: the input is already fed by {prev}"));
-                continue;
-            }
-            let src_out = outputs[s]
-                .iter()
-                .position(|o| o.vr == sv.vr && o.ty == sv.ty)
-                .expect("an output");
-            links[d].push(Link {
-                src: s,
-                src_out,
-                dst_vr: dv.vr,
-                ty: dv.ty,
-            });
-        }
-        // The SSD's parameter bindings of a replaced FMU apply where it has those parameters.
-        let mut parameters: Vec<Vec<(String, Value)>> = Vec::new();
-        for (i, c) in system.components.iter().enumerate() {
-            let (keep, skip): (Vec<_>, Vec<_>) = c
-                .parameters
-                .iter()
-                .cloned()
-                .partition(|(n, _)| !c.replaced || fmus[i].var(n).is_some());
-            if !skip.is_empty() {
-                let names: Vec<&str> = skip.iter().map(|(n, _)| n.as_str()).collect();
-                log::warn!(target: "crashsim", "component {}: the replacement FMU has no parameter {}: binding skipped", c.name, names.join(", "));
-            }
-            parameters.push(keep);
-        }
-        for (i, ps) in parameters.iter().enumerate() {
-            for (name, value) in ps {
-                if let Err(e) = check_parameter(&fmus[i], name, value) {
-                    problems.push(format!("component {}: parameter binding: {e}", names[i]));
-                }
-            }
-        }
-        if !problems.is_empty() {
-            return Err(Error::new(format!(
-                "the system does not fit its FMUs:\n  {}",
-                problems.join("\n  ")
-            )));
-        }
-        Ok(Plan {
-            names,
-            fmus,
-            outputs,
-            links,
-            parameters,
-        })
-    }
-
-    /// Index of a component by name.
-    pub fn component(&self, name: &str) -> Result<usize, Error> {
-        self.names.iter().position(|n| n == name).ok_or_else(|| {
-            Error::new(format!(
-                "no component {name} (the system has {})",
-                self.names.join(", ")
-            ))
-        })
-    }
-
-    /// Column names of a result row: `component.output` in component order.
-    pub fn columns(&self) -> Vec<String> {
-        let mut cols = Vec::new();
-        for (i, outs) in self.outputs.iter().enumerate() {
-            for o in outs {
-                cols.push(format!("{}.{}", self.names[i], o.name));
-            }
-        }
-        cols
-    }
-
-    /// Position of `component.output` in a result row.
-    pub fn column(&self, component: &str, output: &str) -> Result<usize, Error> {
-        let c = self.component(component)?;
-        let offset: usize = self.outputs[..c].iter().map(|o| o.len()).sum();
-        self.outputs[c]
-            .iter()
-            .position(|o| o.name == output)
-            .map(|p| offset + p)
-            .ok_or_else(|| Error::new(format!("component {component} has no output {output}")))
-    }
-}
-
-fn check_parameter(fmu: &Fmu, name: &str, value: &Value) -> Result<(), Error> {
-    let v = fmu.var(name).ok_or_else(|| {
-        Error::new(format!(
-            "{name} is not a variable of {}",
-            fmu.path.display()
-        ))
-    })?;
-    if v.causality != "parameter" && v.causality != "input" {
-        return Err(Error::new(format!(
-            "{name} has causality {}, not parameter",
-            v.causality
-        )));
-    }
-    let ok = matches!(
-        (v.ty, value),
-        (Ty::Real, Value::Real(_))
-            | (Ty::Integer, Value::Integer(_))
-            | (Ty::Boolean, Value::Boolean(_))
-    );
-    if !ok {
-        return Err(Error::new(format!(
-            "{name} is {} but the value is {value:?}",
-            v.ty.name()
-        )));
-    }
-    Ok(())
-}
-
-fn set_value(inst: &mut Instance, v: &VarInfo, value: &Value) -> Result<(), Error> {
-    match value {
-        Value::Real(x) => inst.set_real(&[v.vr], &[*x]),
-        Value::Integer(x) => inst.set_integer(&[v.vr], &[*x]),
-        Value::Boolean(x) => inst.set_boolean(&[v.vr], &[*x as i32]),
-    }
-}
 
 /// Communication settings of a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -305,66 +37,265 @@ pub struct Settings {
     pub input_derivatives: bool,
 }
 
-/// Reads all outputs of component `i` into `out` (in `plan.outputs[i]` order).
-fn read_outputs(
+impl Settings {
+    /// The number of communication steps: the last communication point is the first
+    /// `start + k·step` at or after `stop` (to 1e-9 steps).
+    pub fn steps(&self) -> u64 {
+        ((self.stop - self.start) / self.step - 1e-9)
+            .ceil()
+            .max(0.0) as u64
+    }
+}
+
+/// Receives each communication point: the time and every output ([`Plan::columns`] order).
+pub type Sink<'a> = dyn FnMut(f64, &[f64]) -> Result<(), Error> + 'a;
+
+/// Makes the unit of component `i` of the plan, freshly instantiated.
+pub type Instantiate<'a, 'p> = dyn FnMut(usize) -> Result<Box<dyn Unit + 'p>, Error> + 'a;
+
+/// Runs the system from `settings.start` to `settings.stop` with the plan's FMUs, through the
+/// C ABI. `sink(t, row)` receives every communication point (the row holds every output, in
+/// [`Plan::columns`] order); returning an error stops the run.
+pub fn run(
     plan: &Plan,
-    i: usize,
-    inst: &mut Instance,
-    out: &mut [f64],
-    scratch: &mut Scratch,
+    overrides: &Overrides,
+    settings: Settings,
+    sink: &mut Sink,
 ) -> Result<(), Error> {
-    let outs = &plan.outputs[i];
-    scratch.real_vr.clear();
-    scratch.int_vr.clear();
-    scratch.bool_vr.clear();
-    for o in outs {
-        match o.ty {
-            Ty::Real => scratch.real_vr.push(o.vr),
-            Ty::Integer => scratch.int_vr.push(o.vr),
-            _ => scratch.bool_vr.push(o.vr),
+    run_units(plan, overrides, settings, sink, &mut |i| {
+        Ok(Box::new(Instance::new(
+            &plan.fmus[i],
+            &plan.names[i],
+            false,
+        )?))
+    })
+}
+
+/// [`run`] with the units `instantiate` makes (one per component of the plan, whose variables
+/// they have: the plan's value references address them).
+pub fn run_units<'p>(
+    plan: &'p Plan,
+    overrides: &Overrides,
+    settings: Settings,
+    sink: &mut Sink,
+    instantiate: &mut Instantiate<'_, 'p>,
+) -> Result<(), Error> {
+    let grid = Grid::new(&settings)?;
+    let units = set_up(plan, overrides, &grid, instantiate)?;
+    let mut system = Coupled::new(plan, units, &settings);
+    system.initialize()?;
+    sink(grid.start, &system.curr)?;
+    for k in 0..grid.steps {
+        system.step(grid.time(k))?;
+        sink(grid.time(k + 1), &system.curr)?;
+    }
+    system.terminate()
+}
+
+/// The communication points of a run: `t_k = start + k·h` for `k = 0..=steps`.
+struct Grid {
+    start: f64,
+    h: f64,
+    steps: u64,
+    /// `t_steps`, the stop time the FMUs are told.
+    stop: f64,
+}
+
+impl Grid {
+    fn new(settings: &Settings) -> Result<Grid, Error> {
+        let Settings {
+            start,
+            stop,
+            step: h,
+            ..
+        } = *settings;
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(Error::new(format!("communication step = {h} must be > 0")));
+        }
+        if !(start.is_finite() && stop.is_finite() && stop >= start) {
+            return Err(Error::new(format!(
+                "stop time {stop} must be finite and >= start time {start}"
+            )));
+        }
+        let steps = settings.steps();
+        Ok(Grid {
+            start,
+            h,
+            steps,
+            stop: start + steps as f64 * h,
+        })
+    }
+
+    fn time(&self, k: u64) -> f64 {
+        self.start + k as f64 * self.h
+    }
+}
+
+/// Instantiates every unit, sets up the experiment and the SSD's parameter bindings, then the
+/// run's overrides, and enters initialization mode.
+fn set_up<'p>(
+    plan: &'p Plan,
+    overrides: &Overrides,
+    grid: &Grid,
+    instantiate: &mut Instantiate<'_, 'p>,
+) -> Result<Vec<Box<dyn Unit + 'p>>, Error> {
+    let mut units = Vec::with_capacity(plan.fmus.len());
+    for (i, bindings) in plan.parameters.iter().enumerate() {
+        let mut unit = instantiate(i)?;
+        unit.setup_experiment(grid.start, Some(grid.stop))?;
+        for (name, value) in bindings {
+            let v = plan.fmus[i].var(name).expect("a checked binding");
+            set_value(unit.as_mut(), v, value)?;
+        }
+        units.push(unit);
+    }
+    for o in overrides {
+        let (i, v) = plan.target(o)?;
+        set_value(units[i].as_mut(), v, &o.value)?;
+    }
+    for unit in units.iter_mut() {
+        unit.enter_initialization_mode()?;
+    }
+    Ok(units)
+}
+
+fn set_value(unit: &mut dyn Unit, v: &VarInfo, value: &Value) -> Result<(), Error> {
+    match value {
+        Value::Real(x) => unit.set_real(&[v.vr], &[*x]),
+        Value::Integer(x) => unit.set_integer(&[v.vr], &[*x]),
+        Value::Boolean(x) => unit.set_boolean(&[v.vr], &[*x as i32]),
+    }
+}
+
+/// What the inputs of a component are set from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Feed {
+    /// Initialization: every input gets its source's newest output.
+    Initialization,
+    /// A communication step from `t`, in which the components before this one have stepped.
+    /// An input whose source has not stepped gets the source's output at `t`; one whose source
+    /// has gets its newest output, or, if the component interpolates inputs and the master
+    /// passes derivatives, the output at `t` with the chord derivative.
+    Step,
+}
+
+/// The units of a run and the outputs they exchange.
+struct Coupled<'p> {
+    plan: &'p Plan,
+    units: Vec<Box<dyn Unit + 'p>>,
+    /// Where each component's outputs start in a row.
+    offsets: Vec<usize>,
+    /// Every output at the start of the communication step.
+    prev: Vec<f64>,
+    /// Every output, newest values (the row the sink receives).
+    curr: Vec<f64>,
+    readers: Vec<OutputReader>,
+    inputs: Vec<InputBuf>,
+    h: f64,
+    input_derivatives: bool,
+}
+
+impl<'p> Coupled<'p> {
+    fn new(plan: &'p Plan, units: Vec<Box<dyn Unit + 'p>>, settings: &Settings) -> Self {
+        let offsets: Vec<usize> = plan
+            .outputs
+            .iter()
+            .scan(0, |acc, o| {
+                let start = *acc;
+                *acc += o.len();
+                Some(start)
+            })
+            .collect();
+        let total: usize = plan.outputs.iter().map(|o| o.len()).sum();
+        Coupled {
+            plan,
+            offsets,
+            prev: vec![0.0; total],
+            curr: vec![0.0; total],
+            readers: plan.outputs.iter().map(|o| OutputReader::new(o)).collect(),
+            inputs: units.iter().map(|_| InputBuf::default()).collect(),
+            units,
+            h: settings.step,
+            input_derivatives: settings.input_derivatives,
         }
     }
-    scratch.real.resize(scratch.real_vr.len(), 0.0);
-    scratch.int.resize(scratch.int_vr.len(), 0);
-    scratch.boolean.resize(scratch.bool_vr.len(), 0);
-    inst.get_real(&scratch.real_vr, &mut scratch.real)?;
-    if !scratch.int_vr.is_empty() {
-        inst.get_integer(&scratch.int_vr, &mut scratch.int)?;
-    }
-    if !scratch.bool_vr.is_empty() {
-        inst.get_boolean(&scratch.bool_vr, &mut scratch.boolean)?;
-    }
-    let (mut r, mut n, mut b) = (0, 0, 0);
-    for (slot, o) in out.iter_mut().zip(outs) {
-        *slot = match o.ty {
-            Ty::Real => {
-                r += 1;
-                scratch.real[r - 1]
+
+    /// Propagates the outputs twice in component order (so that outputs that depend on inputs
+    /// settle), leaves initialization mode and reads the initial outputs.
+    fn initialize(&mut self) -> Result<(), Error> {
+        for _ in 0..2 {
+            for i in 0..self.units.len() {
+                self.set_inputs(i, Feed::Initialization)?;
+                self.read_outputs(i)?;
             }
-            Ty::Integer => {
-                n += 1;
-                scratch.int[n - 1] as f64
-            }
-            _ => {
-                b += 1;
-                (scratch.boolean[b - 1] != 0) as i32 as f64
-            }
-        };
+        }
+        for unit in self.units.iter_mut() {
+            unit.exit_initialization_mode()?;
+        }
+        for i in 0..self.units.len() {
+            self.read_outputs(i)?;
+        }
+        Ok(())
     }
-    Ok(())
+
+    /// One communication step from `t`: each component in turn gets its inputs, steps and
+    /// gives its outputs.
+    fn step(&mut self, t: f64) -> Result<(), Error> {
+        self.prev.copy_from_slice(&self.curr);
+        for i in 0..self.units.len() {
+            self.set_inputs(i, Feed::Step)?;
+            self.units[i]
+                .do_step(t, self.h)
+                .map_err(|e| Error::new(format!("at t = {t}: {e}")))?;
+            self.read_outputs(i)?;
+        }
+        Ok(())
+    }
+
+    fn terminate(&mut self) -> Result<(), Error> {
+        for unit in self.units.iter_mut() {
+            unit.terminate()?;
+        }
+        Ok(())
+    }
+
+    /// Sets the inputs of component `i` as `feed` says.
+    fn set_inputs(&mut self, i: usize, feed: Feed) -> Result<(), Error> {
+        let links = &self.plan.links[i];
+        if links.is_empty() {
+            return Ok(());
+        }
+        let interpolate = feed == Feed::Step
+            && self.input_derivatives
+            && self.plan.fmus[i].can_interpolate_inputs;
+        let buf = &mut self.inputs[i];
+        buf.clear();
+        for l in links {
+            let col = self.offsets[l.src] + l.src_out;
+            let (prev, curr) = (self.prev[col], self.curr[col]);
+            // In a step, the components before `i` have stepped (Gauss-Seidel order).
+            let src_stepped = feed == Feed::Step && l.src < i;
+            let (value, der) = if !src_stepped {
+                (curr, 0.0)
+            } else if interpolate && l.ty == Ty::Real {
+                (prev, (curr - prev) / self.h)
+            } else {
+                (curr, 0.0)
+            };
+            buf.push(l, value, der);
+        }
+        buf.send(self.units[i].as_mut(), interpolate)
+    }
+
+    /// Reads every recorded output of component `i` into its place in the newest row.
+    fn read_outputs(&mut self, i: usize) -> Result<(), Error> {
+        let o = self.offsets[i];
+        let w = self.plan.outputs[i].len();
+        self.readers[i].read(self.units[i].as_mut(), &mut self.curr[o..o + w])
+    }
 }
 
-#[derive(Default)]
-struct Scratch {
-    real_vr: Vec<u32>,
-    int_vr: Vec<u32>,
-    bool_vr: Vec<u32>,
-    real: Vec<f64>,
-    int: Vec<i32>,
-    boolean: Vec<i32>,
-}
-
-/// Buffers for setting one component's inputs.
+/// The values of one component's inputs, gathered by type, and the calls that set them.
 #[derive(Default)]
 struct InputBuf {
     real_vr: Vec<u32>,
@@ -376,199 +307,113 @@ struct InputBuf {
     boolean: Vec<i32>,
 }
 
-/// Receives each communication point: the time and every output ([`Plan::columns`] order).
-pub type Sink<'a> = dyn FnMut(f64, &[f64]) -> Result<(), Error> + 'a;
-
-/// Runs the system from `settings.start` to `settings.stop`. `sink(t, row)` receives every
-/// communication point (the row holds every output, in [`Plan::columns`] order); returning an
-/// error stops the run.
-pub fn run(
-    plan: &Plan,
-    overrides: &Overrides,
-    settings: Settings,
-    sink: &mut Sink,
-) -> Result<(), Error> {
-    let Settings {
-        start,
-        stop,
-        step: h,
-        input_derivatives,
-    } = settings;
-    if !(h > 0.0 && h.is_finite()) {
-        return Err(Error::new(format!("communication step = {h} must be > 0")));
-    }
-    if !(start.is_finite() && stop.is_finite() && stop >= start) {
-        return Err(Error::new(format!(
-            "stop time {stop} must be finite and >= start time {start}"
-        )));
-    }
-    let n_steps = ((stop - start) / h - 1e-9).ceil().max(0.0) as u64;
-    let stop_time = start + n_steps as f64 * h;
-    let n = plan.fmus.len();
-
-    let mut inst = Vec::with_capacity(n);
-    for i in 0..n {
-        let mut x = Instance::new(&plan.fmus[i], &plan.names[i], false)?;
-        x.setup_experiment(start, Some(stop_time))?;
-        for (name, value) in &plan.parameters[i] {
-            set_value(&mut x, plan.fmus[i].var(name).expect("checked"), value)?;
-        }
-        inst.push(x);
-    }
-    for (comp, name, value) in overrides {
-        let i = plan.component(comp)?;
-        let v = plan.fmus[i]
-            .var(name)
-            .ok_or_else(|| Error::new(format!("component {comp} has no variable {name}")))?;
-        check_parameter(&plan.fmus[i], name, value)
-            .map_err(|e| Error::new(format!("component {comp}: {e}")))?;
-        set_value(&mut inst[i], v, value)?;
-    }
-    for x in inst.iter_mut() {
-        x.enter_initialization_mode()?;
+impl InputBuf {
+    fn clear(&mut self) {
+        self.real_vr.clear();
+        self.real.clear();
+        self.der.clear();
+        self.int_vr.clear();
+        self.int.clear();
+        self.bool_vr.clear();
+        self.boolean.clear();
     }
 
-    let widths: Vec<usize> = plan.outputs.iter().map(|o| o.len()).collect();
-    let offsets: Vec<usize> = widths
-        .iter()
-        .scan(0, |acc, w| {
-            let o = *acc;
-            *acc += w;
-            Some(o)
-        })
-        .collect();
-    let total: usize = widths.iter().sum();
-    let mut prev = vec![0.0; total]; // outputs at t
-    let mut curr = vec![0.0; total]; // newest outputs
-    let mut scratch = Scratch::default();
-    let mut bufs: Vec<InputBuf> = (0..n).map(|_| InputBuf::default()).collect();
-
-    // Initialization: propagate twice in component order.
-    for _ in 0..2 {
-        for i in 0..n {
-            set_inputs(
-                plan,
-                i,
-                &mut inst[i],
-                &curr,
-                &curr,
-                &offsets,
-                None,
-                h,
-                &mut bufs[i],
-            )?;
-            let (o, w) = (offsets[i], widths[i]);
-            read_outputs(plan, i, &mut inst[i], &mut curr[o..o + w], &mut scratch)?;
-        }
-    }
-    for x in inst.iter_mut() {
-        x.exit_initialization_mode()?;
-    }
-    for i in 0..n {
-        let (o, w) = (offsets[i], widths[i]);
-        read_outputs(plan, i, &mut inst[i], &mut curr[o..o + w], &mut scratch)?;
-    }
-    sink(start, &curr)?;
-
-    let mut stepped = vec![false; n];
-    for k in 0..n_steps {
-        let t = start + k as f64 * h;
-        prev.copy_from_slice(&curr);
-        stepped.iter_mut().for_each(|s| *s = false);
-        for i in 0..n {
-            set_inputs(
-                plan,
-                i,
-                &mut inst[i],
-                &prev,
-                &curr,
-                &offsets,
-                Some((&stepped, input_derivatives)),
-                h,
-                &mut bufs[i],
-            )?;
-            inst[i]
-                .do_step(t, h)
-                .map_err(|e| Error::new(format!("at t = {t}: {e}")))?;
-            let (o, w) = (offsets[i], widths[i]);
-            read_outputs(plan, i, &mut inst[i], &mut curr[o..o + w], &mut scratch)?;
-            stepped[i] = true;
-        }
-        sink(start + (k + 1) as f64 * h, &curr)?;
-    }
-    for x in inst.iter_mut() {
-        x.terminate()?;
-    }
-    Ok(())
-}
-
-/// Sets the inputs of component `i`. `stepped` is `None` during initialization (newest values
-/// everywhere); in a step, an input whose source has stepped gets its newest value, or, if the
-/// component interpolates, the value at `t` with the chord derivative.
-#[allow(clippy::too_many_arguments)]
-fn set_inputs(
-    plan: &Plan,
-    i: usize,
-    inst: &mut Instance,
-    prev: &[f64],
-    curr: &[f64],
-    offsets: &[usize],
-    stepped: Option<(&[bool], bool)>,
-    h: f64,
-    buf: &mut InputBuf,
-) -> Result<(), Error> {
-    let links = &plan.links[i];
-    if links.is_empty() {
-        return Ok(());
-    }
-    let interpolate = plan.fmus[i].can_interpolate_inputs && stepped.is_some_and(|(_, d)| d);
-    buf.real_vr.clear();
-    buf.real.clear();
-    buf.der.clear();
-    buf.int_vr.clear();
-    buf.int.clear();
-    buf.bool_vr.clear();
-    buf.boolean.clear();
-    for l in links {
-        let col = offsets[l.src] + l.src_out;
-        let src_stepped = stepped.is_some_and(|(s, _)| s[l.src]);
-        let (value, der) = if !src_stepped {
-            (curr[col], 0.0)
-        } else if interpolate && l.ty == Ty::Real {
-            (prev[col], (curr[col] - prev[col]) / h)
-        } else {
-            (curr[col], 0.0)
-        };
+    /// Adds the input of `l` with `value` (and, for a Real, its derivative `der`).
+    fn push(&mut self, l: &Link, value: f64, der: f64) {
         match l.ty {
             Ty::Real => {
-                buf.real_vr.push(l.dst_vr);
-                buf.real.push(value);
-                buf.der.push(der);
+                self.real_vr.push(l.dst_vr);
+                self.real.push(value);
+                self.der.push(der);
             }
             Ty::Integer => {
-                buf.int_vr.push(l.dst_vr);
-                buf.int.push(value as i32);
+                self.int_vr.push(l.dst_vr);
+                self.int.push(value as i32);
             }
             _ => {
-                buf.bool_vr.push(l.dst_vr);
-                buf.boolean.push((value != 0.0) as i32);
+                self.bool_vr.push(l.dst_vr);
+                self.boolean.push((value != 0.0) as i32);
             }
         }
     }
-    if !buf.real_vr.is_empty() {
-        inst.set_real(&buf.real_vr, &buf.real)?;
-        if interpolate {
-            let orders = [1i32; 64];
-            for (vrs, ders) in buf.real_vr.chunks(64).zip(buf.der.chunks(64)) {
-                inst.set_real_input_derivatives(vrs, &orders[..vrs.len()], ders)?;
+
+    /// Sets the gathered values, and the Real inputs' derivatives if `derivatives`.
+    fn send(&self, unit: &mut dyn Unit, derivatives: bool) -> Result<(), Error> {
+        if !self.real_vr.is_empty() {
+            unit.set_real(&self.real_vr, &self.real)?;
+            if derivatives {
+                let orders = [1i32; 64];
+                for (vrs, ders) in self.real_vr.chunks(64).zip(self.der.chunks(64)) {
+                    unit.set_real_input_derivatives(vrs, &orders[..vrs.len()], ders)?;
+                }
             }
         }
+        if !self.int_vr.is_empty() {
+            unit.set_integer(&self.int_vr, &self.int)?;
+        }
+        if !self.bool_vr.is_empty() {
+            unit.set_boolean(&self.bool_vr, &self.boolean)?;
+        }
+        Ok(())
     }
-    if !buf.int_vr.is_empty() {
-        inst.set_integer(&buf.int_vr, &buf.int)?;
+}
+
+/// Reads one component's recorded outputs: the value references by type (fixed for the run),
+/// buffers for the values, and each output's type in row order.
+struct OutputReader {
+    types: Vec<Ty>,
+    real_vr: Vec<u32>,
+    int_vr: Vec<u32>,
+    bool_vr: Vec<u32>,
+    real: Vec<f64>,
+    int: Vec<i32>,
+    boolean: Vec<i32>,
+}
+
+impl OutputReader {
+    fn new(outputs: &[VarInfo]) -> Self {
+        let mut r = OutputReader {
+            types: Vec::with_capacity(outputs.len()),
+            real_vr: Vec::new(),
+            int_vr: Vec::new(),
+            bool_vr: Vec::new(),
+            real: Vec::new(),
+            int: Vec::new(),
+            boolean: Vec::new(),
+        };
+        for o in outputs {
+            r.types.push(o.ty);
+            // Recorded outputs are Real, Integer or Boolean (see `Plan::outputs`).
+            match o.ty {
+                Ty::Real => r.real_vr.push(o.vr),
+                Ty::Integer => r.int_vr.push(o.vr),
+                _ => r.bool_vr.push(o.vr),
+            }
+        }
+        r.real.resize(r.real_vr.len(), 0.0);
+        r.int.resize(r.int_vr.len(), 0);
+        r.boolean.resize(r.bool_vr.len(), 0);
+        r
     }
-    if !buf.bool_vr.is_empty() {
-        inst.set_boolean(&buf.bool_vr, &buf.boolean)?;
+
+    /// Gets every output from `unit` into `out` (Integers and Booleans as 0/1 in `f64`).
+    fn read(&mut self, unit: &mut dyn Unit, out: &mut [f64]) -> Result<(), Error> {
+        unit.get_real(&self.real_vr, &mut self.real)?;
+        if !self.int_vr.is_empty() {
+            unit.get_integer(&self.int_vr, &mut self.int)?;
+        }
+        if !self.bool_vr.is_empty() {
+            unit.get_boolean(&self.bool_vr, &mut self.boolean)?;
+        }
+        let (mut real, mut int, mut boolean) =
+            (self.real.iter(), self.int.iter(), self.boolean.iter());
+        for (slot, ty) in out.iter_mut().zip(&self.types) {
+            *slot = match ty {
+                Ty::Real => *real.next().expect("one value per Real output"),
+                Ty::Integer => *int.next().expect("one value per Integer output") as f64,
+                _ => (*boolean.next().expect("one value per Boolean output") != 0) as i32 as f64,
+            };
+        }
+        Ok(())
     }
-    Ok(())
 }

@@ -7,9 +7,11 @@
 pub mod cosim;
 pub mod fmu;
 pub mod logging;
+pub mod plan;
 pub mod scenario;
 pub mod ssd;
 pub mod study;
+pub mod unit;
 
 /// An error with a message that says what failed and why.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,8 +1,12 @@
 //! The paper's study: for each scenario, the initial speed that meets the barrier at the impact
 //! speed (root search), the barrier placement, the co-simulation with every output streamed to
 //! CSV, and the peaks of the summary.
+//!
+//! The study runs the system through a [`Runner`]: the co-simulation ([`run_scenario`],
+//! [`resolve`]) or any other master with the same shape (the monolithic benchmark uses
+//! [`run_scenario_with`] and [`resolve_with`]), so that every master makes the same runs.
 
-use crate::cosim::{self, Overrides, Plan, Settings};
+use crate::cosim::{self, Override, Overrides, Plan, Settings, Sink};
 use crate::scenario::{typed, Scenario};
 use crate::ssd::Value;
 use crate::Error;
@@ -33,20 +37,16 @@ pub fn overrides(
     barrier: f64,
 ) -> Result<Overrides, Error> {
     let mut o: Overrides = vec![
-        ("vehicle".into(), "v0".into(), Value::Real(v0)),
-        (
-            "vehicle".into(),
-            "barrier_distance".into(),
-            Value::Real(barrier),
-        ),
+        Override::new("vehicle", "v0", Value::Real(v0)),
+        Override::new("vehicle", "barrier_distance", Value::Real(barrier)),
     ];
     // The case goes to a controller that has a `case` parameter (ours does; a third-party
     // controller may implement one law only).
     let ctrl = plan.component("controller")?;
     if plan.fmus[ctrl].var("case").is_some() {
-        o.push((
-            "controller".into(),
-            "case".into(),
+        o.push(Override::new(
+            "controller",
+            "case",
             Value::Integer(scenario.case),
         ));
     }
@@ -60,17 +60,26 @@ pub fn overrides(
                 scenario.id
             ))
         })?;
-        o.push((
-            comp.clone(),
-            name.clone(),
-            typed(&v, var.ty, &format!("parameters.{comp}.{name}"))?,
-        ));
+        o.push(Override {
+            value: typed(&v, var.ty, &format!("parameters.{comp}.{name}"))?,
+            component: comp,
+            variable: name,
+        });
     }
     Ok(o)
 }
 
+/// A way of running the system: overrides, settings and a sink, as [`cosim::run`] takes them
+/// (after its plan).
+pub type Runner<'a> = dyn FnMut(&Overrides, Settings, &mut Sink) -> Result<(), Error> + 'a;
+
 /// Speed and rail-tip travel at the end of the pre-crash phase for initial speed `v0`.
-fn precrash(plan: &Plan, scenario: &Scenario, v0: f64) -> Result<(f64, f64), Error> {
+fn precrash(
+    plan: &Plan,
+    scenario: &Scenario,
+    v0: f64,
+    run: &mut Runner,
+) -> Result<(f64, f64), Error> {
     let cv = plan.column("vehicle", "v")?;
     let cu = plan.column("vehicle", "rail_tip_travel_upper")?;
     let cl = plan.column("vehicle", "rail_tip_travel_lower")?;
@@ -81,8 +90,7 @@ fn precrash(plan: &Plan, scenario: &Scenario, v0: f64) -> Result<(f64, f64), Err
         step: scenario.communication_step,
         input_derivatives: true,
     };
-    cosim::run(
-        plan,
+    run(
         &overrides(plan, scenario, v0, FAR_AWAY)?,
         settings,
         &mut |_, row| {
@@ -96,7 +104,14 @@ fn precrash(plan: &Plan, scenario: &Scenario, v0: f64) -> Result<(f64, f64), Err
 /// Finds the initial speed that gives `impact_speed` after the pre-crash phase, and the barrier
 /// distance at which the first rail then touches, with the co-simulation of `plan`.
 pub fn resolve(plan: &Plan, scenario: &Scenario) -> Result<Resolved, Error> {
-    search_initial_speed(scenario, |v0| precrash(plan, scenario, v0))
+    resolve_with(plan, scenario, &mut |o, s, sink| {
+        cosim::run(plan, o, s, sink)
+    })
+}
+
+/// [`resolve`] with the runs made by `run`.
+pub fn resolve_with(plan: &Plan, scenario: &Scenario, run: &mut Runner) -> Result<Resolved, Error> {
+    search_initial_speed(scenario, |v0| precrash(plan, scenario, v0, run))
 }
 
 /// The initial-speed search of the study (Illinois regula falsi on a bracket), over any way of
@@ -203,48 +218,60 @@ pub struct Peak {
     pub time: f64,
 }
 
-/// The summary quantities: key, component, output, scale (value = scale · output), and
-/// whether the maximum of the absolute value is meant.
-pub const PEAKS: &[(&str, &str, &str, f64)] = &[
-    ("max_crush_m", "vehicle", "crush", 1.0),
-    ("peak_deceleration_g", "vehicle", "a", -1.0 / 9.81),
-    (
-        "max_pitch_deg",
-        "vehicle",
-        "theta",
-        180.0 / std::f64::consts::PI,
-    ),
-    (
+/// A quantity of the summary: the largest value after the impact of `scale · output` of
+/// `component` (a negative scale turns a minimum into a maximum).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PeakQuantity {
+    /// Key in the summary (with its unit).
+    pub key: &'static str,
+    pub component: &'static str,
+    pub output: &'static str,
+    /// The peak is of `scale · output` (unit conversion and sign).
+    pub scale: f64,
+}
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+/// The summary's peaks, in the order of [`Outcome::peaks`].
+pub const PEAKS: &[PeakQuantity] = &[
+    peak("max_crush_m", "vehicle", "crush", 1.0),
+    peak("peak_deceleration_g", "vehicle", "a", -1.0 / 9.81),
+    peak("max_pitch_deg", "vehicle", "theta", DEG),
+    peak(
         "max_pitch_acceleration_rad_s2",
         "vehicle",
         "theta_ddot",
         1.0,
     ),
-    (
+    peak(
         "max_lower_body_displacement_m",
         "occupant",
         "lower_body_displacement",
         1.0,
     ),
-    (
-        "max_theta2_deg",
-        "occupant",
-        "theta2",
-        180.0 / std::f64::consts::PI,
-    ),
-    (
-        "max_theta3_deg",
-        "occupant",
-        "theta3",
-        180.0 / std::f64::consts::PI,
-    ),
-    (
+    peak("max_theta2_deg", "occupant", "theta2", DEG),
+    peak("max_theta3_deg", "occupant", "theta3", DEG),
+    peak(
         "max_head_displacement_m",
         "occupant",
         "head_displacement",
         1.0,
     ),
 ];
+
+const fn peak(
+    key: &'static str,
+    component: &'static str,
+    output: &'static str,
+    scale: f64,
+) -> PeakQuantity {
+    PeakQuantity {
+        key,
+        component,
+        output,
+        scale,
+    }
+}
 
 /// The result of one scenario.
 #[derive(Clone, Debug)]
@@ -275,7 +302,7 @@ impl Tracker {
     pub fn new(plan: &Plan, scenario: &Scenario) -> Result<Tracker, Error> {
         let cols: Vec<(usize, f64)> = PEAKS
             .iter()
-            .map(|(_, c, o, s)| plan.column(c, o).map(|i| (i, *s)))
+            .map(|p| plan.column(p.component, p.output).map(|i| (i, p.scale)))
             .collect::<Result<_, _>>()?;
         let peaks = vec![
             Peak {
@@ -316,7 +343,7 @@ impl Tracker {
     pub fn finish(self, scenario: Scenario, resolved: Resolved) -> Outcome {
         Outcome {
             resolved,
-            peaks: PEAKS.iter().map(|p| p.0).zip(self.peaks).collect(),
+            peaks: PEAKS.iter().map(|p| p.key).zip(self.peaks).collect(),
             energy_residual: self.residual,
             rebound_speed: self.rebound,
             scenario,
@@ -346,38 +373,79 @@ pub fn run_scenario(
     if let Some(h) = step_override {
         scenario.communication_step = h;
     }
-    let resolved = resolve(plan, &scenario)?;
-    let mut tracker = Tracker::new(plan, &scenario)?;
-    let mut writer = match csv {
-        Some(p) => {
-            let f = std::fs::File::create(p)
-                .map_err(|e| Error::new(format!("{}: {e}", p.display())))?;
-            let mut w = std::io::BufWriter::new(f);
-            writeln!(w, "time,{}", plan.columns().join(","))?;
-            Some(w)
-        }
-        None => None,
-    };
-    let ov = overrides(plan, &scenario, resolved.v0, resolved.barrier_distance)?;
-    let mut line = String::new();
-    cosim::run(plan, &ov, full_run_settings(&scenario), &mut |t, row| {
-        tracker.observe(t, row);
-        if let Some(w) = writer.as_mut() {
-            use std::fmt::Write as _;
-            line.clear();
-            let _ = write!(line, "{t:?}");
-            for v in row {
-                let _ = write!(line, ",{v:?}");
+    // The CSV file is created with the full run's first row (after the search).
+    let mut writer: Option<CsvWriter> = None;
+    let outcome = run_scenario_with(
+        plan,
+        &scenario,
+        &mut |o, s, sink| cosim::run(plan, o, s, sink),
+        &mut |t, row| {
+            let Some(p) = csv else { return Ok(()) };
+            if writer.is_none() {
+                writer = Some(CsvWriter::create(p, plan)?);
             }
-            line.push('\n');
-            w.write_all(line.as_bytes())?;
-        }
-        Ok(())
-    })?;
-    if let Some(mut w) = writer {
-        w.flush()?;
+            writer.as_mut().expect("just created").row(t, row)
+        },
+    )?;
+    if let Some(w) = writer {
+        w.finish()?;
     }
-    Ok(tracker.finish(scenario, resolved))
+    Ok(outcome)
+}
+
+/// Resolves `scenario` and makes its full run with `run`; `rows` also receives every row of
+/// the full run. The scenario is taken as it is (validated by the caller).
+pub fn run_scenario_with(
+    plan: &Plan,
+    scenario: &Scenario,
+    run: &mut Runner,
+    rows: &mut Sink,
+) -> Result<Outcome, Error> {
+    let resolved = resolve_with(plan, scenario, run)?;
+    let mut tracker = Tracker::new(plan, scenario)?;
+    let ov = overrides(plan, scenario, resolved.v0, resolved.barrier_distance)?;
+    run(&ov, full_run_settings(scenario), &mut |t, row| {
+        tracker.observe(t, row);
+        rows(t, row)
+    })?;
+    Ok(tracker.finish(scenario.clone(), resolved))
+}
+
+/// Writes the rows of a run as CSV: a header `time,<columns>`, then every value with the
+/// shortest text that reads back to the same `f64`.
+struct CsvWriter {
+    w: std::io::BufWriter<std::fs::File>,
+    line: String,
+}
+
+impl CsvWriter {
+    fn create(p: &Path, plan: &Plan) -> Result<CsvWriter, Error> {
+        let f =
+            std::fs::File::create(p).map_err(|e| Error::new(format!("{}: {e}", p.display())))?;
+        let mut w = std::io::BufWriter::new(f);
+        writeln!(w, "time,{}", plan.columns().join(","))?;
+        Ok(CsvWriter {
+            w,
+            line: String::new(),
+        })
+    }
+
+    fn row(&mut self, t: f64, row: &[f64]) -> Result<(), Error> {
+        use std::fmt::Write as _;
+        self.line.clear();
+        let _ = write!(self.line, "{t:?}");
+        for v in row {
+            let _ = write!(self.line, ",{v:?}");
+        }
+        self.line.push('\n');
+        self.w.write_all(self.line.as_bytes())?;
+        Ok(())
+    }
+
+    fn finish(mut self) -> Result<(), Error> {
+        self.w.flush()?;
+        Ok(())
+    }
 }
 
 /// The summary of a study as JSON: per scenario id, each peak as `{"value", "time"}` and the

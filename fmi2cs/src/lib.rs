@@ -107,7 +107,8 @@ impl Io {
         self.values[vr] = value;
     }
 
-    pub(crate) fn set_derivative(&mut self, vr: usize, value: f64) {
+    /// Sets the first time derivative of an input (what `fmi2SetRealInputDerivatives` does).
+    pub fn set_derivative(&mut self, vr: usize, value: f64) {
         self.derivatives[vr] = value;
     }
 

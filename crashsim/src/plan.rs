@@ -1,0 +1,343 @@
+//! The plan of a run: the system's FMUs loaded and checked against its connections and
+//! parameter bindings, before any FMU is instantiated.
+//!
+//! [`Plan::new`] goes in steps: load every FMU ([`load_fmus`]), pick the outputs a run records
+//! ([`recorded_outputs`]), check the SSD's connectors against the FMUs ([`check_connectors`]),
+//! check each connection and turn it into a [`Link`] ([`link_connections`]), and check the
+//! parameter bindings ([`bind_parameters`]). Every problem is collected, so one error lists
+//! them all.
+
+use crate::fmu::{Fmu, Ty, VarInfo};
+use crate::ssd::{Component, Connection, System, Value};
+use crate::Error;
+use std::collections::HashMap;
+
+/// One input of a component and the output it is fed from.
+#[derive(Clone, Debug)]
+pub struct Link {
+    /// Index of the source component.
+    pub src: usize,
+    /// Position of the source output in that component's recorded outputs.
+    pub src_out: usize,
+    /// Value reference of the input.
+    pub dst_vr: u32,
+    pub ty: Ty,
+}
+
+/// The loaded FMUs of a system, checked against its connections.
+pub struct Plan {
+    pub names: Vec<String>,
+    pub fmus: Vec<Fmu>,
+    /// Outputs recorded for each component (all its outputs, in modelDescription order).
+    pub outputs: Vec<Vec<VarInfo>>,
+    /// The inputs of each component and where they come from, in connection order.
+    pub links: Vec<Vec<Link>>,
+    /// SSD parameter bindings per component.
+    pub parameters: Vec<Vec<(String, Value)>>,
+}
+
+/// A parameter value a run sets on top of the SSD's bindings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Override {
+    /// Name of the component in the system.
+    pub component: String,
+    /// Name of the variable (a parameter or an input) of that component's FMU.
+    pub variable: String,
+    pub value: Value,
+}
+
+impl Override {
+    pub fn new(component: &str, variable: &str, value: Value) -> Override {
+        Override {
+            component: component.to_string(),
+            variable: variable.to_string(),
+            value,
+        }
+    }
+}
+
+/// The parameter values of a run, set in this order after the SSD's bindings.
+pub type Overrides = Vec<Override>;
+
+fn unit_text(u: &Option<String>) -> &str {
+    u.as_deref().unwrap_or("1")
+}
+
+impl Plan {
+    /// Loads every FMU of the system and checks every connection and parameter binding: the
+    /// variables exist, the start is an output, the end an input, types and units agree.
+    pub fn new(system: &System) -> Result<Plan, Error> {
+        let fmus = load_fmus(system)?;
+        let names: Vec<String> = system.components.iter().map(|c| c.name.clone()).collect();
+        let outputs: Vec<Vec<VarInfo>> = fmus.iter().map(recorded_outputs).collect();
+        let mut problems = Vec::new();
+        check_connectors(system, &fmus, &mut problems);
+        let links = link_connections(system, &fmus, &outputs, &mut problems);
+        let parameters = bind_parameters(system, &fmus, &mut problems);
+        if !problems.is_empty() {
+            return Err(Error::new(format!(
+                "the system does not fit its FMUs:\n  {}",
+                problems.join("\n  ")
+            )));
+        }
+        Ok(Plan {
+            names,
+            fmus,
+            outputs,
+            links,
+            parameters,
+        })
+    }
+
+    /// Index of a component by name.
+    pub fn component(&self, name: &str) -> Result<usize, Error> {
+        self.names.iter().position(|n| n == name).ok_or_else(|| {
+            Error::new(format!(
+                "no component {name} (the system has {})",
+                self.names.join(", ")
+            ))
+        })
+    }
+
+    /// Column names of a result row: `component.output` in component order.
+    pub fn columns(&self) -> Vec<String> {
+        let mut cols = Vec::new();
+        for (i, outs) in self.outputs.iter().enumerate() {
+            for o in outs {
+                cols.push(format!("{}.{}", self.names[i], o.name));
+            }
+        }
+        cols
+    }
+
+    /// Position of `component.output` in a result row.
+    pub fn column(&self, component: &str, output: &str) -> Result<usize, Error> {
+        let c = self.component(component)?;
+        let offset: usize = self.outputs[..c].iter().map(|o| o.len()).sum();
+        self.outputs[c]
+            .iter()
+            .position(|o| o.name == output)
+            .map(|p| offset + p)
+            .ok_or_else(|| Error::new(format!("component {component} has no output {output}")))
+    }
+
+    /// The component index and the variable an override sets, checked like a binding.
+    pub fn target(&self, o: &Override) -> Result<(usize, &VarInfo), Error> {
+        let i = self.component(&o.component)?;
+        let v = self.fmus[i].var(&o.variable).ok_or_else(|| {
+            Error::new(format!(
+                "component {} has no variable {}",
+                o.component, o.variable
+            ))
+        })?;
+        check_parameter(&self.fmus[i], &o.variable, &o.value)
+            .map_err(|e| Error::new(format!("component {}: {e}", o.component)))?;
+        Ok((i, v))
+    }
+}
+
+/// Loads the FMU of every component, in system order.
+fn load_fmus(system: &System) -> Result<Vec<Fmu>, Error> {
+    system
+        .components
+        .iter()
+        .map(|c| Fmu::load(&c.fmu).map_err(|e| Error::new(format!("component {}: {e}", c.name))))
+        .collect()
+}
+
+/// The outputs of an FMU that a run records: every Real, Integer and Boolean output.
+fn recorded_outputs(fmu: &Fmu) -> Vec<VarInfo> {
+    fmu.vars
+        .iter()
+        .filter(|v| v.causality == "output" && matches!(v.ty, Ty::Real | Ty::Integer | Ty::Boolean))
+        .cloned()
+        .collect()
+}
+
+/// Connectors declared in the SSD must exist in the FMU with that causality. For an FMU the
+/// user put in place of the SSD's (a third-party controller), only the connectors the
+/// connections use must exist: the others describe the FMU it replaces.
+fn check_connectors(system: &System, fmus: &[Fmu], problems: &mut Vec<String>) {
+    for (c, fmu) in system.components.iter().zip(fmus) {
+        let used = |name: &str| {
+            system.connections.iter().any(|k| {
+                (k.start_element == c.name && k.start_connector == name)
+                    || (k.end_element == c.name && k.end_connector == name)
+            })
+        };
+        for (name, kind) in &c.connectors {
+            if c.replaced && !used(name) {
+                continue;
+            }
+            match fmu.var(name) {
+                None => problems.push(format!(
+                    "component {}: connector {name} ({kind}) is not a variable of {}",
+                    c.name,
+                    fmu.path.display()
+                )),
+                Some(v) if &v.causality != kind => problems.push(format!(
+                    "component {}: connector {name} is declared {kind} but the FMU's variable is {}",
+                    c.name, v.causality
+                )),
+                _ => {}
+            }
+        }
+    }
+}
+
+/// Checks every connection (components and variables exist, output to input, same type and
+/// unit, each input fed once) and returns the links of each component.
+fn link_connections(
+    system: &System,
+    fmus: &[Fmu],
+    outputs: &[Vec<VarInfo>],
+    problems: &mut Vec<String>,
+) -> Vec<Vec<Link>> {
+    let index: HashMap<&str, usize> = system
+        .components
+        .iter()
+        .enumerate()
+        .map(|(i, c)| (c.name.as_str(), i))
+        .collect();
+    let mut links: Vec<Vec<Link>> = vec![Vec::new(); fmus.len()];
+    let mut fed: HashMap<(usize, u32), String> = HashMap::new();
+    for k in &system.connections {
+        let what = format!(
+            "connection {}.{} -> {}.{}",
+            k.start_element, k.start_connector, k.end_element, k.end_connector
+        );
+        match link(k, &index, fmus) {
+            Err(problem) => problems.push(format!("{what}: {problem}")),
+            Ok((s, d, sv, dv)) => {
+                if let Some(prev) = fed.insert((d, dv.vr), what.clone()) {
+                    problems.push(format!("{what}: the input is already fed by {prev}"));
+                    continue;
+                }
+                let src_out = outputs[s]
+                    .iter()
+                    .position(|o| o.vr == sv.vr && o.ty == sv.ty)
+                    .expect("a checked output is recorded");
+                links[d].push(Link {
+                    src: s,
+                    src_out,
+                    dst_vr: dv.vr,
+                    ty: dv.ty,
+                });
+            }
+        }
+    }
+    links
+}
+
+/// One connection's source and destination (component index and variable), or what is wrong
+/// with it.
+fn link<'f>(
+    k: &Connection,
+    index: &HashMap<&str, usize>,
+    fmus: &'f [Fmu],
+) -> Result<(usize, usize, &'f VarInfo, &'f VarInfo), String> {
+    let component = |name: &str| {
+        index
+            .get(name)
+            .copied()
+            .ok_or_else(|| format!("no component named {name}"))
+    };
+    let (s, d) = (component(&k.start_element)?, component(&k.end_element)?);
+    let variable = |i: usize, element: &str, name: &str| {
+        fmus[i]
+            .var(name)
+            .ok_or_else(|| format!("{element} has no variable {name}"))
+    };
+    let sv = variable(s, &k.start_element, &k.start_connector)?;
+    let dv = variable(d, &k.end_element, &k.end_connector)?;
+    if sv.causality != "output" {
+        return Err(format!(
+            "{}.{} has causality {}, not output",
+            k.start_element, sv.name, sv.causality
+        ));
+    }
+    if dv.causality != "input" {
+        return Err(format!(
+            "{}.{} has causality {}, not input",
+            k.end_element, dv.name, dv.causality
+        ));
+    }
+    if sv.ty != dv.ty {
+        return Err(format!(
+            "type {} does not match {}",
+            sv.ty.name(),
+            dv.ty.name()
+        ));
+    }
+    if sv.unit != dv.unit {
+        return Err(format!(
+            "unit {} does not match {}",
+            unit_text(&sv.unit),
+            unit_text(&dv.unit)
+        ));
+    }
+    Ok((s, d, sv, dv))
+}
+
+/// The SSD's parameter bindings of each component, checked against its FMU. The bindings of a
+/// replaced FMU apply where it has those parameters; the others are skipped with a warning.
+fn bind_parameters(
+    system: &System,
+    fmus: &[Fmu],
+    problems: &mut Vec<String>,
+) -> Vec<Vec<(String, Value)>> {
+    let mut parameters = Vec::new();
+    for (c, fmu) in system.components.iter().zip(fmus) {
+        let keep = applicable_bindings(c, fmu);
+        for (name, value) in &keep {
+            if let Err(e) = check_parameter(fmu, name, value) {
+                problems.push(format!("component {}: parameter binding: {e}", c.name));
+            }
+        }
+        parameters.push(keep);
+    }
+    parameters
+}
+
+/// The bindings of `c` that apply to `fmu`: all of them, unless the FMU replaces the SSD's.
+fn applicable_bindings(c: &Component, fmu: &Fmu) -> Vec<(String, Value)> {
+    let (keep, skip): (Vec<_>, Vec<_>) = c
+        .parameters
+        .iter()
+        .cloned()
+        .partition(|(n, _)| !c.replaced || fmu.var(n).is_some());
+    if !skip.is_empty() {
+        let names: Vec<&str> = skip.iter().map(|(n, _)| n.as_str()).collect();
+        log::warn!(target: "crashsim", "component {}: the replacement FMU has no parameter {}: binding skipped", c.name, names.join(", "));
+    }
+    keep
+}
+
+/// Checks that `name` is a parameter (or input) of `fmu` of the type of `value`.
+fn check_parameter(fmu: &Fmu, name: &str, value: &Value) -> Result<(), Error> {
+    let v = fmu.var(name).ok_or_else(|| {
+        Error::new(format!(
+            "{name} is not a variable of {}",
+            fmu.path.display()
+        ))
+    })?;
+    if v.causality != "parameter" && v.causality != "input" {
+        return Err(Error::new(format!(
+            "{name} has causality {}, not parameter",
+            v.causality
+        )));
+    }
+    let ok = matches!(
+        (v.ty, value),
+        (Ty::Real, Value::Real(_))
+            | (Ty::Integer, Value::Integer(_))
+            | (Ty::Boolean, Value::Boolean(_))
+    );
+    if !ok {
+        return Err(Error::new(format!(
+            "{name} is {} but the value is {value:?}",
+            v.ty.name()
+        )));
+    }
+    Ok(())
+}

@@ -1,0 +1,95 @@
+//! What the co-simulation algorithm ([`crate::cosim`]) drives: a [`Unit`], one component of a
+//! run, with the FMI 2.0 Co-Simulation calls the algorithm makes and nothing else.
+//!
+//! An FMU instance through the C ABI ([`crate::fmu::Instance`]) is one; a model called
+//! in-process (the monolithic benchmark, `bench::mono`) is another. Both run under the same
+//! [`crate::cosim::run_units`], so they get the same calls with the same values in the same
+//! order.
+//!
+//! Value references, types and conventions are those of FMI 2.0: Integers are `i32`, Booleans
+//! `fmi2Boolean` (`i32`, 0 = false), input derivatives come with their orders.
+
+use crate::fmu::Instance;
+use crate::Error;
+
+/// One component of a run, from instantiation (done by whoever makes the unit) to
+/// termination. The algorithm calls, in this order: [`Unit::setup_experiment`], the parameter
+/// setters, [`Unit::enter_initialization_mode`], setters and getters, then
+/// [`Unit::exit_initialization_mode`], then per communication step the setters,
+/// [`Unit::do_step`] and the getters, and last [`Unit::terminate`].
+pub trait Unit {
+    /// `fmi2SetupExperiment` without tolerance.
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error>;
+    /// `fmi2EnterInitializationMode`.
+    fn enter_initialization_mode(&mut self) -> Result<(), Error>;
+    /// `fmi2ExitInitializationMode`.
+    fn exit_initialization_mode(&mut self) -> Result<(), Error>;
+    /// `fmi2SetReal`.
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error>;
+    /// `fmi2SetInteger`.
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error>;
+    /// `fmi2SetBoolean`.
+    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error>;
+    /// `fmi2SetRealInputDerivatives`.
+    fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), Error>;
+    /// `fmi2GetReal`.
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error>;
+    /// `fmi2GetInteger`.
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error>;
+    /// `fmi2GetBoolean`.
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error>;
+    /// `fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint = true)`.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error>;
+    /// `fmi2Terminate`.
+    fn terminate(&mut self) -> Result<(), Error>;
+}
+
+/// An FMU instance is a unit: each call is the FMI call of the same name, through the C ABI.
+impl Unit for Instance<'_> {
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
+        Instance::setup_experiment(self, start, stop)
+    }
+    fn enter_initialization_mode(&mut self) -> Result<(), Error> {
+        Instance::enter_initialization_mode(self)
+    }
+    fn exit_initialization_mode(&mut self) -> Result<(), Error> {
+        Instance::exit_initialization_mode(self)
+    }
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
+        Instance::set_real(self, vrs, values)
+    }
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
+        Instance::set_integer(self, vrs, values)
+    }
+    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
+        Instance::set_boolean(self, vrs, values)
+    }
+    fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), Error> {
+        Instance::set_real_input_derivatives(self, vrs, orders, values)
+    }
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
+        Instance::get_real(self, vrs, values)
+    }
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
+        Instance::get_integer(self, vrs, values)
+    }
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
+        Instance::get_boolean(self, vrs, values)
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
+        Instance::do_step(self, t, h)
+    }
+    fn terminate(&mut self) -> Result<(), Error> {
+        Instance::terminate(self)
+    }
+}
