@@ -1,6 +1,7 @@
-//! The monolithic in-process master (bench::mono) is the same algorithm as the co-simulation:
-//! it must give the SAME numbers, bit for bit, as `crashsim` driving the packaged FMUs through
-//! the C ABI (same binaries' code, same arithmetic, same order of operations).
+//! The monolithic in-process master (bench::mono) runs the models through the same algorithm
+//! (`crashsim::cosim::run_units`) as `crashsim` driving the packaged FMUs through the C ABI: it
+//! must give the SAME numbers, bit for bit (same models' code, same arithmetic, same order of
+//! operations).
 //!
 //! Needs the packaged FMUs (`./build.sh`).
 
@@ -83,4 +84,40 @@ fn the_study_is_bit_identical() {
         assert_eq!(a.rebound_speed.to_bits(), b.rebound_speed.to_bits());
         assert!(work.runs >= 1);
     }
+}
+
+/// A component whose FMU is no model this crate links (the PI controller test fixture), an FMU
+/// whose variables differ from the linked model's, and a plan made from another system are
+/// refused with a message that names them.
+#[test]
+fn the_monolithic_master_refuses_what_it_cannot_run_in_process() {
+    let (mut system, _) = bench::load_study().unwrap();
+    let pi = bench::root().join("dist/fixtures/pi_controller.fmu");
+    assert!(pi.is_file(), "{} is missing: run ./build.sh", pi.display());
+    system.replace_fmu("controller", &pi).unwrap();
+    let plan = crashsim::cosim::Plan::new(&system).unwrap();
+    let e = Mono::new(&system, &plan).err().expect("refused").0;
+    assert!(
+        e.contains("component controller")
+            && e.contains("knows abs, vehicle and occupant, not pi_controller"),
+        "{e}"
+    );
+
+    // An FMU whose variables are not those of the model linked for its identifier.
+    let (study, mut stale) = bench::load_study().unwrap();
+    let renamed_var = stale.fmus[1].vars[0].name.clone() + "_old";
+    stale.fmus[1].vars[0].name = renamed_var.clone();
+    let e = Mono::new(&study, &stale).err().expect("refused").0;
+    assert!(
+        e.contains("component vehicle")
+            && e.contains("does not fit the vehicle model")
+            && e.contains(&format!("value reference 0 is {renamed_var}")),
+        "{e}"
+    );
+
+    let (other, study_plan) = bench::load_study().unwrap();
+    let mut renamed = other;
+    renamed.components[0].name = "ecu".into();
+    let e = Mono::new(&renamed, &study_plan).err().expect("refused").0;
+    assert!(e.contains("the plan has components controller"), "{e}");
 }

@@ -1,8 +1,9 @@
-//! The master refuses bad systems before any step, with a message that names the problem.
+//! The master refuses bad systems, overrides and settings before any step, with a message that
+//! names the problem.
 //! Uses the packaged `dist/crash.ssp` (run `./build.sh` first).
 
-use crashsim::cosim::Plan;
-use crashsim::ssd::System;
+use crashsim::cosim::{self, Override, Plan, Settings};
+use crashsim::ssd::{System, Value};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -41,6 +42,35 @@ fn plan_error(dir: &Path) -> String {
     }
 }
 
+/// The error for the packaged system with each `(from, to)` edit made to its SSD.
+fn error_with_ssd_edits(edits: &[(&str, &str)]) -> String {
+    let d = unpacked();
+    for (from, to) in edits {
+        edit_ssd(d.path(), from, to);
+    }
+    plan_error(d.path())
+}
+
+/// The connection vehicle.v -> controller.v of the packaged SSD.
+const V_TO_CONTROLLER: &str =
+    r#"startElement="vehicle" startConnector="v" endElement="controller" endConnector="v""#;
+
+/// The error for the packaged system with vehicle.v -> controller.v rewired to
+/// `vehicle.start -> end_element.end`.
+fn error_with_rewired_v(start: &str, end_element: &str, end: &str) -> String {
+    let rewired = format!(
+        r#"startElement="vehicle" startConnector="{start}" endElement="{end_element}" endConnector="{end}""#
+    );
+    error_with_ssd_edits(&[(V_TO_CONTROLLER, &rewired)])
+}
+
+/// Asserts that the error message contains every one of `parts`.
+fn assert_names(e: &str, parts: &[&str]) {
+    for p in parts {
+        assert!(e.contains(p), "the error does not say {p:?}: {e}");
+    }
+}
+
 #[test]
 fn the_packaged_system_is_accepted() {
     let s = System::read(&dist_ssp()).unwrap();
@@ -51,19 +81,11 @@ fn the_packaged_system_is_accepted() {
 
 #[test]
 fn missing_fmu_file() {
-    let d = unpacked();
-    edit_ssd(
-        d.path(),
+    let e = error_with_ssd_edits(&[(
         r#"source="resources/abs.fmu""#,
         r#"source="resources/nowhere.fmu""#,
-    );
-    let e = plan_error(d.path());
-    assert!(
-        e.contains("component controller")
-            && e.contains("nowhere.fmu")
-            && e.contains("no such file"),
-        "{e}"
-    );
+    )]);
+    assert_names(&e, &["component controller", "nowhere.fmu", "no such file"]);
 }
 
 #[test]
@@ -74,8 +96,7 @@ fn corrupt_fmu_zip() {
         b"this is not a zip archive",
     )
     .unwrap();
-    let e = plan_error(d.path());
-    assert!(e.contains("abs.fmu") && e.contains("cannot import"), "{e}");
+    assert_names(&plan_error(d.path()), &["abs.fmu", "cannot import"]);
 }
 
 #[test]
@@ -91,71 +112,52 @@ fn model_description_that_does_not_parse() {
     z.write_all(b"<fmiModelDescription fmiVersion=\"2.0\" <<< broken")
         .unwrap();
     z.finish().unwrap();
-    let e = plan_error(d.path());
-    assert!(e.contains("abs.fmu") && e.contains("cannot import"), "{e}");
+    assert_names(&plan_error(d.path()), &["abs.fmu", "cannot import"]);
 }
 
 #[test]
 fn connection_to_a_variable_that_does_not_exist() {
-    let d = unpacked();
-    edit_ssd(
-        d.path(),
-        r#"startElement="vehicle" startConnector="v" endElement="controller" endConnector="v""#,
-        r#"startElement="vehicle" startConnector="v" endElement="controller" endConnector="speed""#,
-    );
-    let e = plan_error(d.path());
-    assert!(e.contains("controller has no variable speed"), "{e}");
+    let e = error_with_rewired_v("v", "controller", "speed");
+    assert_names(&e, &["controller has no variable speed"]);
 }
 
 #[test]
 fn connection_with_the_wrong_causality() {
-    let d = unpacked();
-    edit_ssd(
-        d.path(),
-        r#"startElement="vehicle" startConnector="v" endElement="controller" endConnector="v""#,
-        r#"startElement="vehicle" startConnector="brake_torque_front" endElement="controller" endConnector="v""#,
-    );
-    let e = plan_error(d.path());
-    assert!(
-        e.contains("vehicle.brake_torque_front has causality input, not output"),
-        "{e}"
+    let e = error_with_rewired_v("brake_torque_front", "controller", "v");
+    assert_names(
+        &e,
+        &["vehicle.brake_torque_front has causality input, not output"],
     );
 }
 
 #[test]
 fn connection_with_the_wrong_type() {
-    let d = unpacked();
-    edit_ssd(
-        d.path(),
-        r#"startElement="vehicle" startConnector="v" endElement="controller" endConnector="v""#,
-        r#"startElement="vehicle" startConnector="in_contact" endElement="controller" endConnector="v""#,
-    );
-    let e = plan_error(d.path());
-    assert!(e.contains("type Boolean does not match Real"), "{e}");
+    let e = error_with_rewired_v("in_contact", "controller", "v");
+    assert_names(&e, &["type Boolean does not match Real"]);
 }
 
 #[test]
 fn connection_with_the_wrong_unit() {
-    let d = unpacked();
-    edit_ssd(
-        d.path(),
-        r#"startElement="vehicle" startConnector="v" endElement="controller" endConnector="v""#,
-        r#"startElement="vehicle" startConnector="x" endElement="controller" endConnector="v""#,
-    );
-    let e = plan_error(d.path());
-    assert!(e.contains("unit m does not match m/s"), "{e}");
+    let e = error_with_rewired_v("x", "controller", "v");
+    assert_names(&e, &["unit m does not match m/s"]);
 }
 
 #[test]
 fn connection_to_a_component_that_does_not_exist() {
-    let d = unpacked();
-    edit_ssd(
-        d.path(),
-        r#"endElement="controller" endConnector="v""#,
-        r#"endElement="ecu" endConnector="v""#,
+    let e = error_with_rewired_v("v", "ecu", "v");
+    assert_names(&e, &["no component named ecu"]);
+}
+
+#[test]
+fn input_fed_by_two_connections() {
+    let e = error_with_ssd_edits(&[(
+        r#"startElement="vehicle" startConnector="v" endElement="occupant" endConnector="v""#,
+        V_TO_CONTROLLER,
+    )]);
+    assert_names(
+        &e,
+        &["the input is already fed by connection vehicle.v -> controller.v"],
     );
-    let e = plan_error(d.path());
-    assert!(e.contains("no component named ecu"), "{e}");
 }
 
 #[test]
@@ -166,8 +168,7 @@ fn parameter_binding_to_an_unknown_parameter() {
         .unwrap()
         .replace("internal_step", "internal_stepp");
     std::fs::write(&p, text).unwrap();
-    let e = plan_error(d.path());
-    assert!(e.contains("internal_stepp is not a variable"), "{e}");
+    assert_names(&plan_error(d.path()), &["internal_stepp is not a variable"]);
 }
 
 #[test]
@@ -178,8 +179,10 @@ fn ssd_that_does_not_parse() {
         "<ssd:SystemStructureDescription",
     )
     .unwrap();
-    let e = plan_error(d.path());
-    assert!(e.contains("SystemStructure.ssd does not parse"), "{e}");
+    assert_names(
+        &plan_error(d.path()),
+        &["SystemStructure.ssd does not parse"],
+    );
 }
 
 #[test]
@@ -188,22 +191,85 @@ fn ssp_that_is_not_a_zip() {
     let p = d.path().join("broken.ssp");
     std::fs::write(&p, b"not a zip").unwrap();
     let e = System::read(&p).unwrap_err().0;
-    assert!(e.contains("broken.ssp") && e.contains("not a zip"), "{e}");
+    assert_names(&e, &["broken.ssp", "not a zip"]);
 }
 
 #[test]
 fn every_misfit_is_listed_not_only_the_first() {
-    let d = unpacked();
-    edit_ssd(
-        d.path(),
-        r#"endElement="controller" endConnector="theta""#,
-        r#"endElement="controller" endConnector="pitch""#,
+    let e = error_with_ssd_edits(&[
+        (
+            r#"endElement="controller" endConnector="theta""#,
+            r#"endElement="controller" endConnector="pitch""#,
+        ),
+        (
+            r#"endElement="occupant" endConnector="z_ddot""#,
+            r#"endElement="occupant" endConnector="heave_acc""#,
+        ),
+    ]);
+    assert_names(&e, &["pitch", "heave_acc"]);
+}
+
+/// A run that would start: the packaged system, a short run from 0 with `step`.
+fn run_error(overrides: &[Override], step: f64) -> String {
+    let plan = Plan::new(&System::read(&dist_ssp()).unwrap()).unwrap();
+    let settings = Settings {
+        start: 0.0,
+        stop: 0.01,
+        step,
+        input_derivatives: true,
+    };
+    let mut rows = 0;
+    let r = cosim::run(&plan, &overrides.to_vec(), settings, &mut |_, _| {
+        rows += 1;
+        Ok(())
+    });
+    assert_eq!(rows, 0, "the run streamed rows before it was refused");
+    r.expect_err("the run was accepted").0
+}
+
+#[test]
+fn override_of_a_variable_that_does_not_exist() {
+    let e = run_error(&[Override::new("vehicle", "v00", Value::Real(20.0))], 1e-3);
+    assert_names(&e, &["component vehicle has no variable v00"]);
+}
+
+#[test]
+fn override_of_a_component_that_does_not_exist() {
+    let e = run_error(&[Override::new("ecu", "case", Value::Integer(1))], 1e-3);
+    assert_names(&e, &["no component ecu", "controller, vehicle, occupant"]);
+}
+
+#[test]
+fn override_with_the_wrong_type() {
+    let e = run_error(
+        &[Override::new("controller", "case", Value::Real(2.0))],
+        1e-3,
     );
-    edit_ssd(
-        d.path(),
-        r#"endElement="occupant" endConnector="z_ddot""#,
-        r#"endElement="occupant" endConnector="heave_acc""#,
+    assert_names(
+        &e,
+        &[
+            "component controller",
+            "case is Integer but the value is Real(2.0)",
+        ],
     );
-    let e = plan_error(d.path());
-    assert!(e.contains("pitch") && e.contains("heave_acc"), "{e}");
+}
+
+#[test]
+fn override_of_an_output() {
+    let e = run_error(&[Override::new("vehicle", "crush", Value::Real(0.0))], 1e-3);
+    assert_names(
+        &e,
+        &[
+            "component vehicle",
+            "crush has causality output, not parameter",
+        ],
+    );
+}
+
+#[test]
+fn communication_step_that_is_not_positive() {
+    for h in [0.0, -1e-3, f64::NAN] {
+        let e = run_error(&[], h);
+        assert_names(&e, &["communication step", "must be > 0"]);
+    }
 }
