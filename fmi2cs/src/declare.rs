@@ -172,3 +172,18 @@ pub fn value_reference(table: &[Variable], name: &str) -> Option<crate::ValueRef
         .position(|v| v.name == name)
         .map(|i| i as crate::ValueRef)
 }
+
+/// The checks every model's own tests run (one call each): its table is well formed for a
+/// modelDescription, every start value lies in its declared range, and the model initializes
+/// from its start values (so the defaults also pass the checks between parameters).
+pub fn self_check<M: crate::Model>() -> Result<(), String> {
+    let table = M::variables();
+    crate::xml::check_table(table)?;
+    for v in table {
+        if let Some(start) = v.start {
+            v.check_range(start)
+                .map_err(|e| format!("start value: {e}"))?;
+        }
+    }
+    M::initialize(&Io::from_table(table), 0.0).map(|_| ())
+}

@@ -147,8 +147,7 @@ fn bad_case_is_refused_at_exit_initialization_and_can_be_fixed() {
 
 #[test]
 fn variable_table_is_well_formed() {
-    fmi2cs::xml::check_table(Vars::table()).unwrap();
-    assert_eq!(Vars::table().len(), Vars::COUNT);
+    fmi2cs::declare::self_check::<Abs>().unwrap();
     // The contract's value references are kept: inputs first, then outputs, then parameters.
     assert_eq!((vr("v"), vr("brake_torque_front"), vr("case")), (0, 5, 13));
 }

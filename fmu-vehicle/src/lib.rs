@@ -88,19 +88,9 @@ fmi2cs::export_fmu!(VehicleFmu);
 
 #[cfg(test)]
 mod fmu_tests {
-    use super::*;
-
+    /// The table, the start values and the defaults' checks (fmi2cs::declare::self_check).
     #[test]
-    fn variable_table_is_well_formed() {
-        fmi2cs::xml::check_table(Vars::table()).unwrap();
-        assert_eq!(Vars::table().len(), Vars::COUNT);
-    }
-
-    /// The FMU's start values are the physics crate's defaults, and they pass its checks.
-    #[test]
-    fn fmu_defaults_are_the_physics_defaults() {
-        let io = Io::from_table(Vars::table());
-        assert_eq!(params(&io), VehicleParams::default());
-        VehicleParams::default().validate().unwrap();
+    fn the_model_passes_its_self_check() {
+        fmi2cs::declare::self_check::<super::VehicleFmu>().unwrap();
     }
 }
