@@ -8,6 +8,7 @@
 //!
 //! Nothing here allocates or formats in the `fmi2DoStep` path unless a message is logged.
 
+mod export;
 pub mod ffi;
 pub mod instance;
 pub mod types;
