@@ -48,9 +48,23 @@ pub fn num(v: f64) -> String {
     format!("{v:?}").trim_end_matches(".0").to_string()
 }
 
+/// The whole document, in the schema's element order (`guid` empty while the GUID is computed).
 fn body(info: &ModelInfo, vars: &[Variable], guid: &str) -> String {
     let mut x = String::new();
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    root_element(&mut x, info, guid);
+    co_simulation(&mut x, info);
+    unit_definitions(&mut x, vars);
+    log_categories(&mut x);
+    default_experiment(&mut x, info);
+    model_variables(&mut x, vars);
+    model_structure(&mut x, vars);
+    let _ = writeln!(x, "</fmiModelDescription>");
+    x
+}
+
+/// The opening `fmiModelDescription` tag.
+fn root_element(x: &mut String, info: &ModelInfo, guid: &str) {
     let _ = writeln!(
         x,
         r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{}" description="{}" author="{}" version="{}" license="MIT OR Apache-2.0" generationTool="fmi2cs {}" variableNamingConvention="flat" numberOfEventIndicators="0">"#,
@@ -61,36 +75,48 @@ fn body(info: &ModelInfo, vars: &[Variable], guid: &str) -> String {
         escape(info.version),
         env!("CARGO_PKG_VERSION"),
     );
+}
+
+/// The `CoSimulation` capabilities of this layer.
+fn co_simulation(x: &mut String, info: &ModelInfo) {
     let _ = writeln!(
         x,
         r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="{}" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
         escape(info.model_identifier),
         info.can_interpolate_inputs,
     );
+}
 
+/// `UnitDefinitions`: every unit the variables use, once, sorted, with its base-unit exponents
+/// (nothing when no variable has a unit).
+fn unit_definitions(x: &mut String, vars: &[Variable]) {
     let mut used: Vec<&str> = vars.iter().filter_map(|v| v.unit).collect();
     used.sort_unstable();
     used.dedup();
-    if !used.is_empty() {
-        let _ = writeln!(x, "  <UnitDefinitions>");
-        for u in used {
-            let e = unit_exponents(u)
-                .unwrap_or_else(|| panic!("unit \"{u}\" is not in fmi2cs::xml::UNITS"));
-            let mut attrs = String::new();
-            for (name, exp) in ["kg", "m", "s", "rad"].iter().zip(e) {
-                if exp != 0 {
-                    let _ = write!(attrs, r#" {name}="{exp}""#);
-                }
-            }
-            let _ = writeln!(
-                x,
-                r#"    <Unit name="{}"><BaseUnit{attrs}/></Unit>"#,
-                escape(u)
-            );
-        }
-        let _ = writeln!(x, "  </UnitDefinitions>");
+    if used.is_empty() {
+        return;
     }
+    let _ = writeln!(x, "  <UnitDefinitions>");
+    for u in used {
+        let e = unit_exponents(u)
+            .unwrap_or_else(|| panic!("unit \"{u}\" is not in fmi2cs::xml::UNITS"));
+        let mut attrs = String::new();
+        for (name, exp) in ["kg", "m", "s", "rad"].iter().zip(e) {
+            if exp != 0 {
+                let _ = write!(attrs, r#" {name}="{exp}""#);
+            }
+        }
+        let _ = writeln!(
+            x,
+            r#"    <Unit name="{}"><BaseUnit{attrs}/></Unit>"#,
+            escape(u)
+        );
+    }
+    let _ = writeln!(x, "  </UnitDefinitions>");
+}
 
+/// `LogCategories`: the layer's [`LOG_CATEGORIES`].
+fn log_categories(x: &mut String) {
     let _ = writeln!(x, "  <LogCategories>");
     for (name, desc) in LOG_CATEGORIES {
         let _ = writeln!(
@@ -100,6 +126,10 @@ fn body(info: &ModelInfo, vars: &[Variable], guid: &str) -> String {
         );
     }
     let _ = writeln!(x, "  </LogCategories>");
+}
+
+/// `DefaultExperiment`: start, stop and communication step.
+fn default_experiment(x: &mut String, info: &ModelInfo) {
     let _ = writeln!(
         x,
         r#"  <DefaultExperiment startTime="{}" stopTime="{}" stepSize="{}"/>"#,
@@ -107,74 +137,79 @@ fn body(info: &ModelInfo, vars: &[Variable], guid: &str) -> String {
         num(info.default_stop),
         num(info.default_step)
     );
+}
 
+/// `ModelVariables`: one `ScalarVariable` per table entry, in value-reference order.
+fn model_variables(x: &mut String, vars: &[Variable]) {
     let _ = writeln!(x, "  <ModelVariables>");
     for (vr, v) in vars.iter().enumerate() {
-        let _ = write!(
-            x,
-            r#"    <!-- index {} -->
-    <ScalarVariable name="{}" valueReference="{vr}" description="{}" causality="{}" variability="{}""#,
-            vr + 1,
-            escape(v.name),
-            escape(v.description),
-            v.causality.as_str(),
-            v.variability.as_str()
-        );
-        if let Some(i) = v.initial {
-            let _ = write!(x, r#" initial="{}""#, i.as_str());
-        }
-        let _ = write!(x, ">\n      <{}", v.ty.as_str());
-        if let Some(u) = v.unit {
-            let _ = write!(x, r#" unit="{}""#, escape(u));
-        }
-        if v.ty != VarType::Boolean {
-            if let Some(m) = v.min {
-                let _ = write!(x, r#" min="{}""#, num(m));
-            }
-            if let Some(m) = v.max {
-                let _ = write!(x, r#" max="{}""#, num(m));
-            }
-        }
-        if let Some(s) = v.start {
-            let s = match v.ty {
-                VarType::Boolean => (if s != 0.0 { "true" } else { "false" }).to_string(),
-                _ => num(s),
-            };
-            let _ = write!(x, r#" start="{s}""#);
-        }
-        let _ = writeln!(x, "/>\n    </ScalarVariable>");
+        scalar_variable(x, vr, v);
     }
     let _ = writeln!(x, "  </ModelVariables>");
+}
 
+/// One `ScalarVariable` (preceded by a comment with its 1-based index, which `ModelStructure`
+/// refers to) and its type element: unit, range (not for Booleans) and start value.
+fn scalar_variable(x: &mut String, vr: usize, v: &Variable) {
+    let _ = write!(
+        x,
+        r#"    <!-- index {} -->
+    <ScalarVariable name="{}" valueReference="{vr}" description="{}" causality="{}" variability="{}""#,
+        vr + 1,
+        escape(v.name),
+        escape(v.description),
+        v.causality.as_str(),
+        v.variability.as_str()
+    );
+    if let Some(i) = v.initial {
+        let _ = write!(x, r#" initial="{}""#, i.as_str());
+    }
+    let _ = write!(x, ">\n      <{}", v.ty.as_str());
+    if let Some(u) = v.unit {
+        let _ = write!(x, r#" unit="{}""#, escape(u));
+    }
+    if v.ty != VarType::Boolean {
+        if let Some(m) = v.min {
+            let _ = write!(x, r#" min="{}""#, num(m));
+        }
+        if let Some(m) = v.max {
+            let _ = write!(x, r#" max="{}""#, num(m));
+        }
+    }
+    if let Some(s) = v.start {
+        let s = match v.ty {
+            VarType::Boolean => (if s != 0.0 { "true" } else { "false" }).to_string(),
+            _ => num(s),
+        };
+        let _ = write!(x, r#" start="{s}""#);
+    }
+    let _ = writeln!(x, "/>\n    </ScalarVariable>");
+}
+
+/// `ModelStructure`: the outputs, and the initial unknowns (outputs with initial calculated or
+/// approx, and calculated parameters).
+fn model_structure(x: &mut String, vars: &[Variable]) {
     let _ = writeln!(x, "  <ModelStructure>");
-    let outputs: Vec<usize> = (0..vars.len())
-        .filter(|&i| vars[i].causality == Causality::Output)
-        .collect();
-    if !outputs.is_empty() {
-        let _ = writeln!(x, "    <Outputs>");
-        for i in &outputs {
-            let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
-        }
-        let _ = writeln!(x, "    </Outputs>");
-    }
-    // Initial unknowns: outputs with initial calculated or approx, and calculated parameters.
-    let initial: Vec<usize> = (0..vars.len())
-        .filter(|&i| {
-            let v = &vars[i];
-            (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
-                || v.causality == Causality::CalculatedParameter
-        })
-        .collect();
-    if !initial.is_empty() {
-        let _ = writeln!(x, "    <InitialUnknowns>");
-        for i in &initial {
-            let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
-        }
-        let _ = writeln!(x, "    </InitialUnknowns>");
-    }
+    unknowns(x, "Outputs", vars, |v| v.causality == Causality::Output);
+    unknowns(x, "InitialUnknowns", vars, |v| {
+        (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
+            || v.causality == Causality::CalculatedParameter
+    });
     let _ = writeln!(x, "  </ModelStructure>");
-    let _ = writeln!(x, "</fmiModelDescription>");
-    x
+}
+
+/// A `ModelStructure` list (`Outputs`, `InitialUnknowns`) of the variables that are `member`,
+/// by 1-based index; nothing when there are none.
+fn unknowns(x: &mut String, list: &str, vars: &[Variable], member: impl Fn(&Variable) -> bool) {
+    let indices: Vec<usize> = (0..vars.len()).filter(|&i| member(&vars[i])).collect();
+    if indices.is_empty() {
+        return;
+    }
+    let _ = writeln!(x, "    <{list}>");
+    for i in &indices {
+        let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
+    }
+    let _ = writeln!(x, "    </{list}>");
 }
 
 /// 128-bit FNV-1a of a text, as 32 hex digits.
