@@ -1,8 +1,10 @@
 //! Benchmarks of the FMUs and the study: the measurement core ([`stats`]), the monolithic
-//! in-process master that is the floor of the co-simulation ([`mono`]), and a counting global
-//! allocator ([`alloc`]) so that the bench and the tests can see heap allocations per call.
+//! in-process master that is the floor of the co-simulation ([`mono`]), a counting global
+//! allocator ([`alloc`]) so that the bench and the tests can see heap allocations per call, and
+//! an instance driven through the FMI layer's C functions in-process ([`in_process`]).
 
 pub mod alloc;
+pub mod in_process;
 pub mod mono;
 pub mod stats;
 
