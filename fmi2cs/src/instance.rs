@@ -846,6 +846,10 @@ mod tests {
         inst.set("fmi2SetReal", VarType::Real, &[vr(name)], &[value])
     }
 
+    fn set_count(inst: &mut Inst, value: f64) -> CallResult {
+        inst.set("fmi2SetInteger", VarType::Integer, &[vr("count")], &[value])
+    }
+
     fn get(inst: &mut Inst, call: &str, ty: VarType, name: &str) -> CallResult<f64> {
         let mut out = f64::NAN;
         inst.get(call, ty, &[vr(name)], |_, v| out = v)?;
@@ -937,14 +941,19 @@ mod tests {
     /// An initialized instance with a ramping input, 10 steps in.
     fn running() -> Inst {
         let mut inst = new();
-        set_real(&mut inst, "gain", 3.0).unwrap();
+        start_ramp(&mut inst);
+        inst
+    }
+
+    /// From Instantiated: gain 3, u = 1 ramping at 0.5/s, initialized, 10 steps of 0.1.
+    fn start_ramp(inst: &mut Inst) {
+        set_real(inst, "gain", 3.0).unwrap();
         inst.enter_initialization_mode().unwrap();
-        set_real(&mut inst, "u", 1.0).unwrap();
+        set_real(inst, "u", 1.0).unwrap();
         inst.exit_initialization_mode().unwrap();
         inst.set_input_derivatives(&[vr("u")], &[1], &[0.5])
             .unwrap();
-        run(&mut inst, 10, 0.1);
-        inst
+        run(inst, 10, 0.1);
     }
 
     #[test]
@@ -1129,15 +1138,13 @@ mod tests {
         assert_eq!(get_real(&mut inst, "gain"), Ok(11.0));
         // The bounds are inclusive.
         set_real(&mut inst, "gain", 10.0).unwrap();
-        inst.set("fmi2SetInteger", VarType::Integer, &[vr("count")], &[0.0])
-            .unwrap();
+        set_count(&mut inst, 0.0).unwrap();
         assert_refused(
             &mut inst,
             |i| i.exit_initialization_mode(),
             "fmi2ExitInitializationMode: count = 0 is outside its allowed range [1, 10]",
         );
-        inst.set("fmi2SetInteger", VarType::Integer, &[vr("count")], &[5.0])
-            .unwrap();
+        set_count(&mut inst, 5.0).unwrap();
         inst.exit_initialization_mode().unwrap();
         assert_eq!(inst.state(), State::StepComplete);
     }
@@ -1146,16 +1153,14 @@ mod tests {
     fn a_failed_cross_check_keeps_initialization_mode() {
         let mut inst = new();
         set_real(&mut inst, "gain", 10.0).unwrap();
-        inst.set("fmi2SetInteger", VarType::Integer, &[vr("count")], &[6.0])
-            .unwrap();
+        set_count(&mut inst, 6.0).unwrap();
         inst.enter_initialization_mode().unwrap();
         assert_refused(
             &mut inst,
             |i| i.exit_initialization_mode(),
             "fmi2ExitInitializationMode: gain * count = 60 must be at most 50",
         );
-        inst.set("fmi2SetInteger", VarType::Integer, &[vr("count")], &[5.0])
-            .unwrap();
+        set_count(&mut inst, 5.0).unwrap();
         inst.exit_initialization_mode().unwrap();
     }
 
@@ -1548,13 +1553,7 @@ mod tests {
         assert_eq!(inst.time(), INFO.default_start);
         assert!(inst.model().is_none());
         // The same run again gives the same numbers.
-        set_real(&mut inst, "gain", 3.0).unwrap();
-        inst.enter_initialization_mode().unwrap();
-        set_real(&mut inst, "u", 1.0).unwrap();
-        inst.exit_initialization_mode().unwrap();
-        inst.set_input_derivatives(&[vr("u")], &[1], &[0.5])
-            .unwrap();
-        run(&mut inst, 10, 0.1);
+        start_ramp(&mut inst);
         assert_eq!(bits(&run(&mut inst, 5, 0.1)), bits(&first));
     }
 }
