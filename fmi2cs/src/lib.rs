@@ -8,12 +8,13 @@
 //!
 //! Nothing here allocates or formats in the `fmi2DoStep` path unless a message is logged.
 
-mod export;
 pub mod ffi;
 pub mod instance;
 pub mod types;
 pub mod vars;
 pub mod xml;
+/// [`export_fmu!`] (exported at the crate root, as every `#[macro_export]` macro).
+mod export;
 
 pub use instance::Instance;
 pub use vars::{Causality, Initial, VarType, Variability, Variable};
