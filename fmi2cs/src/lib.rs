@@ -13,6 +13,7 @@ pub mod instance;
 pub mod types;
 pub mod vars;
 pub mod xml;
+
 /// [`export_fmu!`] (exported at the crate root, as every `#[macro_export]` macro).
 mod export;
 
