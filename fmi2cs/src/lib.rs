@@ -14,11 +14,11 @@ pub mod types;
 pub mod vars;
 pub mod xml;
 
-/// [`export_fmu!`] (exported at the crate root, as every `#[macro_export]` macro).
-mod export;
-
 pub use instance::Instance;
 pub use vars::{Causality, Initial, VarType, Variability, Variable};
+
+/// [`export_fmu!`] (exported at the crate root, as every `#[macro_export]` macro).
+mod export;
 
 use serde::{de::DeserializeOwned, Serialize};
 
