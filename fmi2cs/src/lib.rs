@@ -19,6 +19,9 @@ pub use declare::Variables;
 pub use instance::Instance;
 pub use vars::{Causality, Initial, VarType, Variability, Variable};
 
+/// [`export_fmu!`] (exported at the crate root, as every `#[macro_export]` macro).
+mod export;
+
 use serde::{de::DeserializeOwned, Serialize};
 
 /// An FMI value reference.
