@@ -190,19 +190,14 @@ pub const FUNCTIONS: [&str; 34] = [
 
 // ---- the model description -----------------------------------------------------------------
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Ty {
-    Real,
-    Integer,
-    Boolean,
-    String,
-}
+/// The base types of the variables: fmi2cs's own (an fmi2cs FMU has no String variables).
+pub use fmi2cs::VarType;
 
 #[derive(Clone, Debug)]
 pub struct Var {
     pub name: String,
     pub vr: Vr,
-    pub ty: Ty,
+    pub ty: VarType,
     pub causality: String,
     pub variability: String,
     pub start: Option<f64>,
@@ -233,88 +228,137 @@ pub struct ModelDescription {
     pub vars: Vec<Var>,
 }
 
-fn attr(tag: &str, name: &str) -> Option<String> {
-    let key = format!(" {name}=\"");
-    let i = tag.find(&key)? + key.len();
-    let j = tag[i..].find('"')? + i;
-    Some(
-        tag[i..j]
-            .replace("&quot;", "\"")
-            .replace("&lt;", "<")
-            .replace("&gt;", ">")
-            .replace("&amp;", "&"),
-    )
+type XmlNode<'a, 'i> = roxmltree::Node<'a, 'i>;
+
+/// The attribute `name` of element `n` (entities already resolved by the XML parser).
+fn attr<'a>(n: XmlNode<'a, '_>, name: &str) -> Result<&'a str, String> {
+    n.attribute(name)
+        .ok_or_else(|| format!("<{}> has no attribute {name}", n.tag_name().name()))
 }
 
-fn attr_f64(tag: &str, name: &str) -> Option<f64> {
-    attr(tag, name).and_then(|s| s.parse().ok())
+/// An `xs:boolean` attribute value.
+fn xs_bool(n: XmlNode, name: &str, value: &str) -> Result<bool, String> {
+    match value {
+        "true" | "1" => Ok(true),
+        "false" | "0" => Ok(false),
+        v => Err(format!(
+            "<{} {name}=\"{v}\">: not a boolean (allowed: true, false, 1, 0)",
+            n.tag_name().name()
+        )),
+    }
+}
+
+/// An optional numeric attribute; present but not a number is an error.
+fn number(n: XmlNode, name: &str) -> Result<Option<f64>, String> {
+    n.attribute(name)
+        .map(|v| {
+            v.trim()
+                .parse()
+                .map_err(|_| format!("<{} {name}=\"{v}\">: not a number", n.tag_name().name()))
+        })
+        .transpose()
+}
+
+/// The one child element `name` of `parent`.
+fn child<'a, 'i>(parent: XmlNode<'a, 'i>, name: &str) -> Result<XmlNode<'a, 'i>, String> {
+    let mut found = parent.children().filter(|n| n.has_tag_name(name));
+    match (found.next(), found.next()) {
+        (Some(n), None) => Ok(n),
+        (None, _) => Err(format!(
+            "<{}> has no <{name}> element",
+            parent.tag_name().name()
+        )),
+        (Some(_), Some(_)) => Err(format!(
+            "<{}> has more than one <{name}> element",
+            parent.tag_name().name()
+        )),
+    }
+}
+
+impl Var {
+    /// One `<ScalarVariable>` element with its type element (`<Real>`, `<Integer>`, `<Boolean>`).
+    fn parse(sv: XmlNode) -> Result<Var, String> {
+        let name = attr(sv, "name")?;
+        let ctx = |e: String| format!("ScalarVariable \"{name}\": {e}");
+        let vr_text = attr(sv, "valueReference").map_err(ctx)?;
+        let vr = vr_text.trim().parse().map_err(|_| {
+            ctx(format!(
+                "valueReference = \"{vr_text}\" is not an unsigned 32-bit integer (0..={})",
+                u32::MAX
+            ))
+        })?;
+        let types = [VarType::Real, VarType::Integer, VarType::Boolean];
+        let te = sv
+            .children()
+            .find(|n| n.is_element())
+            .ok_or_else(|| ctx("no type element (one of <Real>, <Integer>, <Boolean>)".into()))?;
+        let tag = te.tag_name().name();
+        let ty = types
+            .into_iter()
+            .find(|t| t.as_str() == tag)
+            .ok_or_else(|| {
+                ctx(format!(
+                    "type <{tag}> is not supported (allowed: <Real>, <Integer>, <Boolean>)"
+                ))
+            })?;
+        let start = match (ty, te.attribute("start")) {
+            (VarType::Boolean, Some(s)) => Some(xs_bool(te, "start", s).map_err(ctx)? as u8 as f64),
+            _ => number(te, "start").map_err(ctx)?,
+        };
+        Ok(Var {
+            name: name.to_string(),
+            vr,
+            ty,
+            causality: sv.attribute("causality").unwrap_or("local").to_string(),
+            variability: sv
+                .attribute("variability")
+                .unwrap_or("continuous")
+                .to_string(),
+            start,
+            min: number(te, "min").map_err(ctx)?,
+            max: number(te, "max").map_err(ctx)?,
+        })
+    }
 }
 
 impl ModelDescription {
-    /// Reads the few facts the tests need from a modelDescription.xml (as written by fmi2cs:
-    /// one element per line).
-    pub fn parse(xml: &str) -> ModelDescription {
-        let root = xml
-            .find("<fmiModelDescription")
-            .map(|i| &xml[i..i + xml[i..].find('>').unwrap()])
-            .expect("no <fmiModelDescription>");
-        let cs = xml
-            .find("<CoSimulation")
-            .map(|i| &xml[i..i + xml[i..].find('>').unwrap()])
-            .expect("no <CoSimulation>");
-        let de = xml
-            .find("<DefaultExperiment")
-            .map(|i| &xml[i..i + xml[i..].find('>').unwrap()])
-            .expect("no <DefaultExperiment>");
-        let mut vars = Vec::new();
-        let mut rest = xml;
-        while let Some(i) = rest.find("<ScalarVariable ") {
-            let sv = &rest[i..];
-            let end = sv
-                .find("</ScalarVariable>")
-                .expect("unterminated ScalarVariable");
-            let body = &sv[..end];
-            let head = &body[..body.find('>').unwrap()];
-            let (ty, tyname) = [
-                (Ty::Real, "<Real"),
-                (Ty::Integer, "<Integer"),
-                (Ty::Boolean, "<Boolean"),
-                (Ty::String, "<String"),
-            ]
-            .into_iter()
-            .find(|(_, t)| body.contains(t))
-            .expect("a ScalarVariable without a type");
-            let te = &body[body.find(tyname).unwrap()..];
-            let te = &te[..te.find('>').unwrap()];
-            let start = attr(te, "start").map(|s| match s.as_str() {
-                "true" => 1.0,
-                "false" => 0.0,
-                s => s.parse().expect("a numeric start"),
-            });
-            vars.push(Var {
-                name: attr(head, "name").unwrap(),
-                vr: attr(head, "valueReference").unwrap().parse().unwrap(),
-                ty,
-                causality: attr(head, "causality").unwrap_or_else(|| "local".into()),
-                variability: attr(head, "variability").unwrap_or_else(|| "continuous".into()),
-                start,
-                min: attr_f64(te, "min"),
-                max: attr_f64(te, "max"),
-            });
-            rest = &sv[end..];
+    /// Reads the few facts the tests need from a modelDescription.xml, parsed as XML (any
+    /// layout, attribute order, quoting and entities). `Err` names what is missing or malformed.
+    pub fn parse(xml: &str) -> Result<ModelDescription, String> {
+        let doc =
+            roxmltree::Document::parse(xml).map_err(|e| format!("not well-formed XML: {e}"))?;
+        let root = doc.root_element();
+        if !root.has_tag_name("fmiModelDescription") {
+            return Err(format!(
+                "the root element is <{}>, not <fmiModelDescription>",
+                root.tag_name().name()
+            ));
         }
-        ModelDescription {
-            guid: attr(root, "guid").expect("no guid"),
-            model_identifier: attr(cs, "modelIdentifier").expect("no modelIdentifier"),
-            start_time: attr_f64(de, "startTime").unwrap_or(0.0),
-            stop_time: attr_f64(de, "stopTime").expect("no stopTime"),
-            step_size: attr_f64(de, "stepSize").expect("no stepSize"),
-            can_interpolate_inputs: attr(cs, "canInterpolateInputs").as_deref() == Some("true"),
+        let cs = child(root, "CoSimulation")?;
+        let de = child(root, "DefaultExperiment")?;
+        let vars = child(root, "ModelVariables")?
+            .children()
+            .filter(|n| n.has_tag_name("ScalarVariable"))
+            .map(Var::parse)
+            .collect::<Result<Vec<_>, _>>()?;
+        let required = |n: XmlNode, name: &str| {
+            number(n, name)?.ok_or_else(|| format!("<DefaultExperiment> has no attribute {name}"))
+        };
+        Ok(ModelDescription {
+            guid: attr(root, "guid")?.to_string(),
+            model_identifier: attr(cs, "modelIdentifier")?.to_string(),
+            start_time: number(de, "startTime")?.unwrap_or(0.0),
+            stop_time: required(de, "stopTime")?,
+            step_size: required(de, "stepSize")?,
+            can_interpolate_inputs: match cs.attribute("canInterpolateInputs") {
+                Some(v) => xs_bool(cs, "canInterpolateInputs", v)?,
+                None => false,
+            },
             vars,
-        }
+        })
     }
 
-    pub fn inputs(&self, ty: Ty) -> impl Iterator<Item = &Var> {
+    pub fn inputs(&self, ty: VarType) -> impl Iterator<Item = &Var> {
         self.vars.iter().filter(move |v| v.is_input() && v.ty == ty)
     }
 
@@ -392,7 +436,8 @@ fn load(id: &'static str) -> Fmu {
     let xml_path = root.join(format!("modelDescription/{id}.xml"));
     let xml = std::fs::read_to_string(&xml_path)
         .unwrap_or_else(|e| panic!("{}: {e}: run ./build.sh first", xml_path.display()));
-    let md = ModelDescription::parse(&xml);
+    let md =
+        ModelDescription::parse(&xml).unwrap_or_else(|e| panic!("{}: {e}", xml_path.display()));
     assert_eq!(md.model_identifier, id);
     let so = library_path(id);
     // SAFETY: loading our own FMU; its initializers are Rust std only.
@@ -816,47 +861,49 @@ impl Inst {
             .find(|v| v.name == name)
             .unwrap_or_else(|| panic!("no variable {name}"));
         match v.ty {
-            Ty::Real => self.set_real(&[v.vr], &[value]),
-            Ty::Integer => self.set_integer(&[v.vr], &[value as i32]),
-            Ty::Boolean => self.set_boolean(&[v.vr], &[(value != 0.0) as i32]),
-            Ty::String => panic!("no String variables"),
+            VarType::Real => self.set_real(&[v.vr], &[value]),
+            VarType::Integer => self.set_integer(&[v.vr], &[value as i32]),
+            VarType::Boolean => self.set_boolean(&[v.vr], &[(value != 0.0) as i32]),
+        }
+    }
+
+    /// Reads one variable with the Get function of its type: the status and the value as an
+    /// IEEE-754 bit pattern (Integers and Booleans widened as unsigned 32-bit numbers).
+    pub fn read_bits(&self, v: &Var) -> (i32, u64) {
+        match v.ty {
+            VarType::Real => {
+                let (st, x) = self.get_real(&[v.vr]);
+                (st, x[0].to_bits())
+            }
+            VarType::Integer => {
+                let (st, x) = self.get_integer(&[v.vr]);
+                (st, x[0] as u32 as u64)
+            }
+            VarType::Boolean => {
+                let (st, x) = self.get_boolean(&[v.vr]);
+                (st, x[0] as u32 as u64)
+            }
         }
     }
 
     /// Every output, as IEEE-754 bit patterns (Integers and Booleans widened), for bit-identical
     /// comparisons. Panics unless the reads return OK.
     pub fn outputs_bits(&self) -> Vec<u64> {
-        let md = self.md();
-        let mut out = Vec::new();
-        for v in md.outputs() {
-            let b = match v.ty {
-                Ty::Real => {
-                    let (st, x) = self.get_real(&[v.vr]);
-                    assert_eq!(st, OK, "{}", self.log.text());
-                    x[0].to_bits()
-                }
-                Ty::Integer => {
-                    let (st, x) = self.get_integer(&[v.vr]);
-                    assert_eq!(st, OK, "{}", self.log.text());
-                    x[0] as u32 as u64
-                }
-                Ty::Boolean => {
-                    let (st, x) = self.get_boolean(&[v.vr]);
-                    assert_eq!(st, OK, "{}", self.log.text());
-                    x[0] as u32 as u64
-                }
-                Ty::String => continue,
-            };
-            out.push(b);
-        }
-        out
+        self.md()
+            .outputs()
+            .map(|v| {
+                let (st, b) = self.read_bits(v);
+                assert_eq!(st, OK, "{}: {}", v.name, self.log.text());
+                b
+            })
+            .collect()
     }
 
     /// Sets every Real input to the deterministic test signal for step `k` (see [`signal`]).
     pub fn drive_inputs(&mut self, k: usize) {
         let md = self.md();
         let (vrs, vals): (Vec<Vr>, Vec<f64>) = md
-            .inputs(Ty::Real)
+            .inputs(VarType::Real)
             .enumerate()
             .map(|(i, v)| (v.vr, signal(md, v, i, k)))
             .unzip();
@@ -935,13 +982,7 @@ impl Inst {
         self.free_state(&mut s);
         let mut out = Vec::new();
         for v in &self.md().vars {
-            let bits = match v.ty {
-                Ty::Real => self.get_real(&[v.vr]).1[0].to_bits(),
-                Ty::Integer => self.get_integer(&[v.vr]).1[0] as u64,
-                Ty::Boolean => self.get_boolean(&[v.vr]).1[0] as u64,
-                Ty::String => continue,
-            };
-            out.extend_from_slice(&bits.to_le_bytes());
+            out.extend_from_slice(&self.read_bits(v).1.to_le_bytes());
         }
         Some(out)
     }
@@ -1158,7 +1199,7 @@ impl Reach {
 /// Error state is restored from an FMU state recorded in Error (see [`forge_state`]).
 pub fn make_error(inst: &mut Inst) {
     let md = inst.md();
-    let vrs: Vec<Vr> = md.inputs(Ty::Real).map(|v| v.vr).collect();
+    let vrs: Vec<Vr> = md.inputs(VarType::Real).map(|v| v.vr).collect();
     match inst.fmu.id {
         "vehicle" | "occupant" => {
             let big = if inst.fmu.id == "vehicle" {
@@ -1232,4 +1273,117 @@ pub fn reach(fmu: &'static Fmu, name: &str, state: Reach) -> Inst {
     }
     inst.log.clear();
     inst
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The same facts as fmi2cs writes them (one element per line), in another layout: one
+    /// line, other attribute order, single quotes, entities, comments, a second type element's
+    /// worth of white space, and the DefaultExperiment before the variables.
+    const ONE_LINE: &str = "<?xml version='1.0' encoding='UTF-8'?><!-- c --><fmiModelDescription \
+        fmiVersion='2.0' modelName='m &amp; n' guid='{a&quot;b}'><CoSimulation \
+        canInterpolateInputs='1' modelIdentifier='m'/><DefaultExperiment stepSize='1e-3' \
+        stopTime=' 2 '/><ModelVariables><!-- v --><ScalarVariable valueReference='3' \
+        name='x&lt;1&gt;' causality='input'>\n\n  <Real max='5' start='0.5' min='-5'/>\
+        </ScalarVariable><ScalarVariable name='on' valueReference='0' variability='fixed' \
+        causality='parameter'><Boolean start='true'/></ScalarVariable><ScalarVariable \
+        name='k' valueReference='1'><Integer/></ScalarVariable></ModelVariables>\
+        </fmiModelDescription>";
+
+    #[test]
+    fn any_layout_parses_to_the_same_facts() {
+        let md = ModelDescription::parse(ONE_LINE).unwrap();
+        assert_eq!(md.guid, "{a\"b}");
+        assert_eq!(md.model_identifier, "m");
+        assert_eq!(
+            (md.start_time, md.stop_time, md.step_size),
+            (0.0, 2.0, 1e-3)
+        );
+        assert!(md.can_interpolate_inputs);
+        let x = &md.vars[0];
+        assert_eq!((x.name.as_str(), x.vr, x.ty), ("x<1>", 3, VarType::Real));
+        assert_eq!((x.start, x.min, x.max), (Some(0.5), Some(-5.0), Some(5.0)));
+        assert!(x.is_input() && x.variability == "continuous");
+        let on = &md.vars[1];
+        assert_eq!((on.ty, on.start), (VarType::Boolean, Some(1.0)));
+        assert!(on.is_parameter() && on.variability == "fixed");
+        let k = &md.vars[2];
+        assert_eq!(
+            (k.ty, k.start, k.causality.as_str()),
+            (VarType::Integer, None, "local")
+        );
+        assert_eq!(md.vr_end(), 4);
+    }
+
+    #[test]
+    fn every_model_description_of_the_project_parses_as_written_and_on_one_line() {
+        for id in FMU_IDS {
+            let path = workspace_root().join(format!("modelDescription/{id}.xml"));
+            let Ok(xml) = std::fs::read_to_string(&path) else {
+                panic!("{}: missing: run ./build.sh first", path.display());
+            };
+            let md = ModelDescription::parse(&xml).unwrap();
+            assert_eq!(md.model_identifier, id);
+            assert!(md.vars.len() > 5, "{id}: {} variables", md.vars.len());
+            let flat = ModelDescription::parse(&xml.replace('\n', " ")).unwrap();
+            assert_eq!(format!("{flat:?}"), format!("{md:?}"), "{id}");
+        }
+    }
+
+    #[track_caller]
+    fn refused(xml: &str, want: &str) {
+        let e = ModelDescription::parse(xml).expect_err(want);
+        assert!(e.contains(want), "{e:?} does not contain {want:?}");
+    }
+
+    #[test]
+    fn malformed_descriptions_are_refused_naming_what_is_wrong() {
+        refused("<fmiModelDescription guid='g'>", "not well-formed XML");
+        refused(
+            "<fmu/>",
+            "the root element is <fmu>, not <fmiModelDescription>",
+        );
+        let no_guid = ONE_LINE.replace("guid='{a&quot;b}'", "");
+        refused(&no_guid, "<fmiModelDescription> has no attribute guid");
+        let no_cs = ONE_LINE.replace("CoSimulation", "ModelExchange");
+        refused(
+            &no_cs,
+            "<fmiModelDescription> has no <CoSimulation> element",
+        );
+        let no_step = ONE_LINE.replace("stepSize='1e-3'", "");
+        refused(&no_step, "<DefaultExperiment> has no attribute stepSize");
+        let bad_stop = ONE_LINE.replace("' 2 '", "'soon'");
+        refused(
+            &bad_stop,
+            "<DefaultExperiment stopTime=\"soon\">: not a number",
+        );
+        let bad_bool = ONE_LINE.replace("canInterpolateInputs='1'", "canInterpolateInputs='yes'");
+        refused(&bad_bool, "<CoSimulation canInterpolateInputs=\"yes\">: not a boolean (allowed: true, false, 1, 0)");
+        let bad_vr = ONE_LINE.replace("valueReference='3'", "valueReference='-3'");
+        refused(&bad_vr, "ScalarVariable \"x<1>\": valueReference = \"-3\" is not an unsigned 32-bit integer (0..=4294967295)");
+        let string = ONE_LINE.replace("<Integer/>", "<String/>");
+        refused(&string, "ScalarVariable \"k\": type <String> is not supported (allowed: <Real>, <Integer>, <Boolean>)");
+        let untyped = ONE_LINE.replace("<Integer/>", "");
+        refused(&untyped, "ScalarVariable \"k\": no type element");
+        let bad_start = ONE_LINE.replace("start='0.5'", "start='half'");
+        refused(
+            &bad_start,
+            "ScalarVariable \"x<1>\": <Real start=\"half\">: not a number",
+        );
+        let bad_bool_start = ONE_LINE.replace("start='true'", "start='yes'");
+        refused(
+            &bad_bool_start,
+            "ScalarVariable \"on\": <Boolean start=\"yes\">: not a boolean",
+        );
+        let two = ONE_LINE.replace(
+            "<ModelVariables>",
+            "<DefaultExperiment stopTime='1' stepSize='1'/><ModelVariables>",
+        );
+        refused(
+            &two,
+            "<fmiModelDescription> has more than one <DefaultExperiment> element",
+        );
+    }
 }

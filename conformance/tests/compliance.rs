@@ -22,7 +22,7 @@ fn inputs_set_before_setup_experiment_are_used() {
         assert_eq!(b.enter_init(), OK);
         b.drive_inputs(0);
         assert_eq!(b.exit_init(), OK);
-        let inputs: Vec<Vr> = fmu.md.inputs(Ty::Real).map(|v| v.vr).collect();
+        let inputs: Vec<Vr> = fmu.md.inputs(VarType::Real).map(|v| v.vr).collect();
         let (sa, va) = a.get_real(&inputs);
         let (sb, vb) = b.get_real(&inputs);
         assert_eq!((sa, sb), (OK, OK));
@@ -38,7 +38,9 @@ fn inputs_set_before_setup_experiment_are_used() {
         // Parameters too (allowed in Instantiated for initial = exact).
         let p = fmu
             .md
-            .first(|v| v.is_parameter() && v.ty == Ty::Real && v.min.is_some() && v.max.is_some())
+            .first(|v| {
+                v.is_parameter() && v.ty == VarType::Real && v.min.is_some() && v.max.is_some()
+            })
             .unwrap();
         let mid = 0.5 * (p.min.unwrap() + p.max.unwrap());
         let mut c = Inst::new(fmu, "param_early");
@@ -206,7 +208,7 @@ fn default_experiment_fixed_step_run() {
             (t_end - md.stop_time).abs() <= 1e-9,
             "{id}: ended at {t_end}"
         );
-        for v in md.outputs().filter(|v| v.ty == Ty::Real) {
+        for v in md.outputs().filter(|v| v.ty == VarType::Real) {
             let (st, x) = inst.get_real(&[v.vr]);
             assert_eq!(st, OK);
             assert!(x[0].is_finite(), "{id}: {} = {}", v.name, x[0]);

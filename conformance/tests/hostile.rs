@@ -192,7 +192,7 @@ fn null_arrays_with_nonzero_counts_are_refused_for_every_array_argument() {
         inst.init();
         let f = &fmu.f;
         let c = inst.c;
-        let vr = [fmu.md.inputs(Ty::Real).next().unwrap().vr];
+        let vr = [fmu.md.inputs(VarType::Real).next().unwrap().vr];
         let mut d = [0.0f64; 2];
         let mut iv = [0i32; 2];
         let mut pv: [*const c_char; 2] = [null(); 2];
@@ -410,7 +410,7 @@ fn unknown_value_references_are_refused_and_change_nothing() {
         let mut inst = Inst::new(fmu, "unknown_vr");
         inst.init();
         let end = fmu.md.vr_end();
-        let u = fmu.md.inputs(Ty::Real).next().unwrap().clone();
+        let u = fmu.md.inputs(VarType::Real).next().unwrap().clone();
         let before = inst.fingerprint();
         for bad in [end, end + 7, u32::MAX] {
             let msg = format!(
@@ -502,7 +502,7 @@ fn non_finite_values_are_refused_for_every_input_and_parameter() {
             .md
             .vars
             .iter()
-            .filter(|v| (v.is_input() || v.is_parameter()) && v.ty == Ty::Real)
+            .filter(|v| (v.is_input() || v.is_parameter()) && v.ty == VarType::Real)
         {
             for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
                 let st = inst.set_real(&[v.vr], &[x]);
@@ -513,12 +513,12 @@ fn non_finite_values_are_refused_for_every_input_and_parameter() {
                 };
                 let msg = format!("fmi2SetReal: {} = {shown} is not a finite number", v.name);
                 let r = expect_refused(&inst, st, ERROR, &[&msg]);
-                if v.vr == fmu.md.inputs(Ty::Real).next().unwrap().vr
+                if v.vr == fmu.md.inputs(VarType::Real).next().unwrap().vr
                     || v.is_parameter()
                         && v.name
                             == fmu
                                 .md
-                                .first(|p| p.is_parameter() && p.ty == Ty::Real)
+                                .first(|p| p.is_parameter() && p.ty == VarType::Real)
                                 .unwrap()
                                 .name
                 {
@@ -541,7 +541,7 @@ fn non_finite_values_are_refused_for_every_input_and_parameter() {
         w.steps(3);
         assert_eq!(inst.exit_init(), OK, "{}", inst.log.text());
         // Input derivatives: NaN refused (occupant interpolates; the others refuse any).
-        let u = fmu.md.inputs(Ty::Real).next().unwrap();
+        let u = fmu.md.inputs(VarType::Real).next().unwrap();
         let st = unsafe {
             (fmu.f.set_real_input_derivatives)(
                 inst.c,
@@ -780,10 +780,10 @@ fn bad_steps_are_refused_and_time_does_not_move() {
 fn calls_after_terminate_error_and_fatal() {
     with_witness(12, |fmu, w| {
         let h = fmu.md.step_size;
-        let u = fmu.md.inputs(Ty::Real).next().unwrap().vr;
+        let u = fmu.md.inputs(VarType::Real).next().unwrap().vr;
         let y = fmu
             .md
-            .first(|v| v.is_output() && v.ty == Ty::Real)
+            .first(|v| v.is_output() && v.ty == VarType::Real)
             .unwrap()
             .vr;
         // After fmi2Terminate: steps and sets refused, reads fine, fmi2Reset starts over.

@@ -7,9 +7,18 @@ use conformance::*;
 use std::ffi::CStr;
 use std::os::raw::c_char;
 
-/// The columns of the standard's table (start/end is the column of fmi2Instantiate only).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum S {
+/// Declares the columns of the standard's table as `enum S` and lists them all in `EVERY`.
+macro_rules! columns {
+    ($($col:ident),* $(,)?) => {
+        /// The columns of the standard's table (start/end is the column of fmi2Instantiate only).
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        enum S {
+            $($col),*
+        }
+        const EVERY: &[S] = &[$(S::$col),*];
+    };
+}
+columns!(
     StartEnd,
     Instantiated,
     InitializationMode,
@@ -20,21 +29,9 @@ enum S {
     Terminated,
     Error,
     Fatal,
-}
+);
 use S::*;
 
-const EVERY: &[S] = &[
-    StartEnd,
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepInProgress,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-    Fatal,
-];
 /// fmi2FreeInstance, fmi2Reset and the FMU-state functions.
 const FREE: &[S] = &[
     Instantiated,
@@ -183,7 +180,7 @@ struct Ctx {
     bytes: Vec<u8>,
 }
 
-fn vr_of(md: &ModelDescription, ty: Ty, input_only: bool) -> Vec<Vr> {
+fn vr_of(md: &ModelDescription, ty: VarType, input_only: bool) -> Vec<Vr> {
     md.first(|v| v.ty == ty && (!input_only || v.is_input()))
         .map(|v| vec![v.vr])
         .unwrap_or_default()
@@ -218,25 +215,25 @@ fn call(inst: &mut Inst, func: &str, ctx: &mut Ctx) -> Option<i32> {
             "fmi2ExitInitializationMode" => inst.exit_init(),
             "fmi2Terminate" => inst.terminate(),
             "fmi2Reset" => inst.reset(),
-            "fmi2GetReal" => inst.get_real(&vr_of(md, Ty::Real, false)).0,
-            "fmi2GetInteger" => inst.get_integer(&vr_of(md, Ty::Integer, false)).0,
-            "fmi2GetBoolean" => inst.get_boolean(&vr_of(md, Ty::Boolean, false)).0,
+            "fmi2GetReal" => inst.get_real(&vr_of(md, VarType::Real, false)).0,
+            "fmi2GetInteger" => inst.get_integer(&vr_of(md, VarType::Integer, false)).0,
+            "fmi2GetBoolean" => inst.get_boolean(&vr_of(md, VarType::Boolean, false)).0,
             "fmi2GetString" => {
                 let mut v: [*const c_char; 0] = [];
                 (f.get_string)(c, std::ptr::null(), 0, v.as_mut_ptr())
             }
             "fmi2SetReal" => {
-                let u = md.inputs(Ty::Real).next().expect("a Real input");
+                let u = md.inputs(VarType::Real).next().expect("a Real input");
                 inst.set_real(&[u.vr], &[u.start.unwrap_or(0.0)])
             }
             // Only inputs are settable in every Set state (footnotes of the table); these FMUs
             // have no Integer, Boolean or String inputs, so the call is an empty one.
             "fmi2SetInteger" => {
-                let vr = vr_of(md, Ty::Integer, true);
+                let vr = vr_of(md, VarType::Integer, true);
                 inst.set_integer(&vr, &vec![0; vr.len()])
             }
             "fmi2SetBoolean" => {
-                let vr = vr_of(md, Ty::Boolean, true);
+                let vr = vr_of(md, VarType::Boolean, true);
                 inst.set_boolean(&vr, &vec![0; vr.len()])
             }
             "fmi2SetString" => (f.set_string)(c, std::ptr::null(), 0, std::ptr::null()),
