@@ -1,6 +1,7 @@
 //! Part 3: Checks in the style of the FMU Compliance Checker (fmuCheck): inputs set before
 //! fmi2SetupExperiment, the instance name given back to the logger byte for byte, zero-size
-//! array calls, and a fixed-step run over the whole DefaultExperiment.
+//! array calls, a fixed-step run over the whole DefaultExperiment, fmi2Reset back to the start
+//! values, and the exported symbols of the shared library (`nm -D`).
 
 use conformance::*;
 use std::ptr::{null, null_mut};
@@ -230,4 +231,139 @@ fn default_experiment_fixed_step_run() {
             md.step_size, md.start_time, md.stop_time
         );
     }
+}
+
+/// fmi2Reset goes back to Instantiated with the start values: a parameter and an input changed
+/// before are at their start values again, the time is the start time again, and the first
+/// step afterwards gives the outputs of a fresh instance's first step, bit for bit.
+fn reset_restores_start_values(id: &str) {
+    let fmu = fmu(id);
+    let md = &fmu.md;
+    let h = md.step_size;
+    let p = md
+        .first(|v| {
+            v.is_parameter()
+                && v.ty == VarType::Real
+                && matches!((v.min, v.start, v.max), (Some(lo), Some(s), Some(hi)) if lo < s && s < hi)
+        })
+        .unwrap_or_else(|| panic!("{id}: no Real parameter with its start inside its range"));
+    let (start, changed) = (p.start.unwrap(), 0.5 * (p.start.unwrap() + p.max.unwrap()));
+    let u = md.inputs(VarType::Real).next().unwrap();
+    let u0 = u.start.unwrap_or(0.0);
+    let u1 = (u0 + 0.25).clamp(u.min.unwrap_or(f64::MIN), u.max.unwrap_or(f64::MAX));
+    assert_ne!(u1, u0);
+    let mut inst = Inst::new(fmu, "reset");
+    assert_eq!(inst.setup(None), OK);
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(
+        inst.set_real(&[p.vr], &[changed]),
+        OK,
+        "{}",
+        inst.log.text()
+    );
+    assert_eq!(inst.exit_init(), OK, "{}", inst.log.text());
+    assert_eq!(inst.get_real(&[p.vr]), (OK, vec![changed]));
+    assert_eq!(inst.set_real(&[u.vr], &[u1]), OK);
+    for _ in 0..5 {
+        inst.step_ok(h);
+    }
+    assert_eq!(inst.reset(), OK, "{}", inst.log.text());
+    assert_eq!(inst.machine_state().as_deref(), Some("Instantiated"));
+    let st = inst.get_real(&[p.vr]).0;
+    expect_refused(
+        &inst,
+        st,
+        ERROR,
+        &["illegal call sequence: fmi2GetReal in state Instantiated"],
+    );
+    inst.log.clear();
+    assert_eq!(inst.setup(None), OK);
+    assert_eq!(inst.enter_init(), OK);
+    assert_eq!(
+        inst.get_real(&[p.vr, u.vr]),
+        (OK, vec![start, u0]),
+        "{id}: {} and {}",
+        p.name,
+        u.name
+    );
+    assert_eq!(inst.exit_init(), OK, "{}", inst.log.text());
+    let st = inst.do_step(5.0 * h, h);
+    let want = format!(
+        "fmi2DoStep: currentCommunicationPoint = {} does not match the FMU's time {}",
+        5.0 * h,
+        md.start_time
+    );
+    expect_refused(&inst, st, ERROR, &[&want]);
+    inst.log.clear();
+    inst.step_ok(h);
+    let mut fresh = Inst::new(fmu, "fresh");
+    fresh.init();
+    fresh.step_ok(h);
+    assert_eq!(
+        inst.outputs_bits(),
+        fresh.outputs_bits(),
+        "{id}: the first step after fmi2Reset differs from a fresh instance's"
+    );
+    assert!(inst.log.records().is_empty(), "{}", inst.log.text());
+}
+
+#[test]
+fn reset_restores_start_values_abs() {
+    reset_restores_start_values("abs");
+}
+
+#[test]
+fn reset_restores_start_values_vehicle() {
+    reset_restores_start_values("vehicle");
+}
+
+#[test]
+fn reset_restores_start_values_occupant() {
+    reset_restores_start_values("occupant");
+}
+
+/// The shared library exports exactly the 34 FMI 2.0 Co-Simulation functions among its fmi2*
+/// symbols, each defined in it (`nm -D --defined-only`, as a linker or fmuCheck sees them).
+/// (tests/test_fmi_layer.py checks that these are what FMPy binds.)
+fn exports_exactly_the_fmi2_functions(id: &str) {
+    let so = &fmu(id).so;
+    let out = std::process::Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(so)
+        .output()
+        .unwrap_or_else(|e| panic!("nm (binutils) could not be run: {e}"));
+    assert!(
+        out.status.success(),
+        "nm -D {}: {}",
+        so.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut exported: Vec<String> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| match l.split_whitespace().collect::<Vec<_>>()[..] {
+            [_, kind, name] if "TtWi".contains(kind) && name.starts_with("fmi2") => {
+                Some(name.to_string())
+            }
+            _ => None,
+        })
+        .collect();
+    exported.sort();
+    let mut want: Vec<String> = FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    want.sort();
+    assert_eq!(exported, want, "{}", so.display());
+}
+
+#[test]
+fn exports_exactly_the_fmi2_functions_abs() {
+    exports_exactly_the_fmi2_functions("abs");
+}
+
+#[test]
+fn exports_exactly_the_fmi2_functions_vehicle() {
+    exports_exactly_the_fmi2_functions("vehicle");
+}
+
+#[test]
+fn exports_exactly_the_fmi2_functions_occupant() {
+    exports_exactly_the_fmi2_functions("occupant");
 }

@@ -1,7 +1,9 @@
-//! Part 4: FMU state: get / set and serialize / deserialize give bit-identical continuations; bad
-//! buffers (truncated at every length, another FMU's, random, bit-flipped) are refused with
-//! fmi2Error and are never read past their end (each buffer ends at a PROT_NONE guard page, so
-//! an out-of-bounds read would crash the test).
+//! Part 4: FMU state: get / set and serialize / deserialize give bit-identical continuations and
+//! keep awkward doubles bit for bit; bad buffers (truncated at every length, another FMU's,
+//! another GUID or format, random, bit-flipped) are refused with fmi2Error and are never read
+//! past their end (each buffer ends at a PROT_NONE guard page, so an out-of-bounds read would
+//! crash the test); buffers with a valid checksum but an edited state are refused when
+//! inconsistent and never make a later call panic.
 
 use conformance::*;
 
@@ -327,4 +329,250 @@ fn regression_bit_flip_in_an_ignored_field_name_is_refused() {
     if std::env::var_os("CONFORMANCE_PRINT").is_some() {
         println!("ROW\tvehicle\tfmi2DeSerializeFMUstate(flipped bit in an ignored field name)\tfmi2Error\t{}", r.message);
     }
+}
+
+/// A uniformly distributed number in [0, 1).
+fn unit(rng: &mut XorShift) -> f64 {
+    (rng.next() >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// Awkward doubles (any finite bit pattern, full mantissas with tiny and huge exponents,
+/// subnormals, decimal fractions, -0) in every Real input survive get, serialize, deserialize
+/// in a fresh instance and set, bit for bit.
+fn awkward_floats_round_trip(id: &str) {
+    let fmu = fmu(id);
+    let mut a = Inst::new(fmu, "awkward");
+    a.init();
+    let inputs: Vec<&Var> = fmu.md.inputs(VarType::Real).collect();
+    let vrs: Vec<Vr> = inputs.iter().map(|v| v.vr).collect();
+    let mut rng = XorShift(0x2545_F491_4F6C_DD1D);
+    for trial in 0..40 {
+        let vals: Vec<f64> = inputs
+            .iter()
+            .map(|v| {
+                let x = match rng.next() % 6 {
+                    0 => 2.0 * unit(&mut rng) - 1.0,
+                    1 => {
+                        let e = (rng.next() % 601) as i32 - 300;
+                        (2e3 * unit(&mut rng) - 1e3) * 10f64.powi(e)
+                    }
+                    2 => 5e-324 * (1 + rng.next() % 1000) as f64,
+                    3 => 0.1 * (1 + rng.next() % 9) as f64,
+                    4 => -0.0,
+                    _ => loop {
+                        let x = f64::from_bits(rng.next());
+                        if x.is_finite() {
+                            break x;
+                        }
+                    },
+                };
+                x.clamp(v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX))
+            })
+            .collect();
+        assert_eq!(a.set_real(&vrs, &vals), OK, "{id}: {}", a.log.text());
+        let (st, mut s) = a.get_state();
+        assert_eq!(st, OK);
+        let (st, bytes) = a.serialize(s);
+        assert_eq!(st, OK, "{id}: {}", a.log.text());
+        let mut b = Inst::new(fmu, &format!("b{trial}"));
+        let (st, mut s2) = b.deserialize(&bytes);
+        assert_eq!(st, OK, "{id}: {}", b.log.text());
+        assert_eq!(b.set_state(s2), OK, "{id}: {}", b.log.text());
+        let (st, got) = b.get_real(&vrs);
+        assert_eq!(st, OK);
+        let bits = |x: &[f64]| x.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(
+            bits(&got),
+            bits(&vals),
+            "{id}: trial {trial}: {vals:?} came back as {got:?}"
+        );
+        assert_eq!(a.free_state(&mut s), OK);
+        assert_eq!(b.free_state(&mut s2), OK);
+    }
+    assert!(a.log.records().is_empty(), "{}", a.log.text());
+}
+
+#[test]
+fn awkward_floats_survive_serialization_bit_for_bit_abs() {
+    awkward_floats_round_trip("abs");
+}
+
+#[test]
+fn awkward_floats_survive_serialization_bit_for_bit_vehicle() {
+    awkward_floats_round_trip("vehicle");
+}
+
+#[test]
+fn awkward_floats_survive_serialization_bit_for_bit_occupant() {
+    awkward_floats_round_trip("occupant");
+}
+
+/// The value of the JSON string field `key` in a serialized FMU state.
+fn field<'a>(text: &'a str, key: &str) -> &'a str {
+    let k = format!("\"{key}\":\"");
+    let i = text
+        .find(&k)
+        .unwrap_or_else(|| panic!("no {key} in {text}"))
+        + k.len();
+    &text[i..i + text[i..].find('"').unwrap()]
+}
+
+/// Well-formed buffers that are not this FMU's state are refused naming the reason: an empty
+/// JSON object, another FMU state format, another GUID (the bytes otherwise this FMU's own).
+fn foreign_buffers_refused(id: &str) {
+    let fmu = fmu(id);
+    let mut inst = reach(fmu, "foreign", Reach::StepComplete);
+    let good = String::from_utf8(inst.snapshot().unwrap()).unwrap();
+    let format = field(&good, "format");
+    let guid = field(&good, "guid");
+    assert_eq!(guid, fmu.md.guid);
+    let other_guid = "{11111111-2222-3333-4444-555555555555}";
+    let cases = [
+        ("{}".to_string(), "fmi2DeSerializeFMUstate: not a serialized FMU state of this FMU".to_string()),
+        (
+            good.replacen(&format!("\"format\":\"{format}\""), "\"format\":\"not-an-fmu-state\"", 1),
+            format!("fmi2DeSerializeFMUstate: unknown FMU state format \"not-an-fmu-state\" (expected \"{format}\")"),
+        ),
+        (
+            good.replacen(guid, other_guid, 1),
+            format!("fmi2DeSerializeFMUstate: the FMU state belongs to {id} {other_guid}, not to {id} {guid}"),
+        ),
+    ];
+    let g = Guarded::new(good.len() + 64);
+    for (bytes, msg) in &cases {
+        assert_ne!(bytes, &good);
+        let (st, s) = deserialize_guarded(&inst, &g, bytes.as_bytes());
+        assert!(s.is_null(), "{id}: a state was returned for {bytes}");
+        expect_refused(&inst, st, ERROR, &[msg]);
+        inst.log.clear();
+    }
+    // The good buffer still works, and so does the instance.
+    let (st, mut s) = deserialize_guarded(&inst, &g, good.as_bytes());
+    assert_eq!(st, OK, "{}", inst.log.text());
+    assert_eq!(inst.set_state(s), OK);
+    assert_eq!(inst.free_state(&mut s), OK);
+    inst.step_ok(fmu.md.step_size);
+}
+
+#[test]
+fn foreign_buffers_are_refused_with_the_reason_abs() {
+    foreign_buffers_refused("abs");
+}
+
+#[test]
+fn foreign_buffers_are_refused_with_the_reason_vehicle() {
+    foreign_buffers_refused("vehicle");
+}
+
+#[test]
+fn foreign_buffers_are_refused_with_the_reason_occupant() {
+    foreign_buffers_refused("occupant");
+}
+
+/// The state-machine states a serialized FMU state can name.
+const STATE_NAMES: [&str; 7] = [
+    "Instantiated",
+    "InitializationMode",
+    "StepComplete",
+    "StepFailed",
+    "Terminated",
+    "Error",
+    "Fatal",
+];
+
+/// Buffers of this FMU with a valid checksum whose state name was edited (see [`forge_state`]),
+/// from a state taken before initialization (no model) and one taken after a step (with a
+/// model): an inconsistent one (a state after initialization without a model, or Fatal) is
+/// refused by fmi2DeSerializeFMUstate; a consistent one is accepted, and no call afterwards
+/// returns fmi2Fatal (the layer never panics on a state it accepted).
+fn forged_states(id: &str) {
+    let fmu = fmu(id);
+    let h = fmu.md.step_size;
+    let sources = [(Reach::Instantiated, false), (Reach::StepComplete, true)];
+    let mut accepted = 0;
+    for (source, has_model) in sources {
+        let src = reach(fmu, "src", source);
+        let bytes = src.snapshot().unwrap();
+        for target in STATE_NAMES.iter().filter(|s| **s != source.name()) {
+            let forged = forge_state(&bytes, target);
+            let mut inst = Inst::new(fmu, "victim");
+            let (st, mut s) = inst.deserialize(&forged);
+            let needs_model = matches!(*target, "StepComplete" | "StepFailed" | "Terminated");
+            let why = if *target == "Fatal" {
+                Some("fmi2DeSerializeFMUstate: the FMU state was taken in state Fatal".to_string())
+            } else if needs_model && !has_model {
+                Some(format!(
+                    "fmi2DeSerializeFMUstate: the FMU state is in state {target} but has no model"
+                ))
+            } else {
+                None
+            };
+            if let Some(why) = why {
+                assert!(s.is_null());
+                expect_refused(&inst, st, ERROR, &[&why]);
+                inst.init();
+                inst.step_ok(h);
+                continue;
+            }
+            assert_eq!(
+                st,
+                OK,
+                "{id}: {} forged to {target}: {}",
+                source.name(),
+                inst.log.text()
+            );
+            assert_eq!(inst.set_state(s), OK, "{}", inst.log.text());
+            assert_eq!(inst.free_state(&mut s), OK);
+            assert_eq!(inst.machine_state().as_deref(), Some(*target));
+            accepted += 1;
+            // Whatever the state machine allows from there: nothing panics.
+            inst.t = src.t;
+            let t = inst.t;
+            let y = fmu.md.outputs().next().unwrap();
+            let u = fmu.md.inputs(VarType::Real).next().unwrap();
+            let calls = [
+                ("fmi2GetReal", inst.read_bits(y).0),
+                (
+                    "fmi2SetReal",
+                    inst.set_real(&[u.vr], &[u.start.unwrap_or(0.0)]),
+                ),
+                ("fmi2DoStep", inst.do_step(t, h)),
+                ("fmi2EnterInitializationMode", inst.enter_init()),
+                ("fmi2ExitInitializationMode", inst.exit_init()),
+                ("fmi2GetReal", inst.read_bits(y).0),
+                ("fmi2Terminate", inst.terminate()),
+            ];
+            for (call, st) in calls {
+                assert!(
+                    (OK..=ERROR).contains(&st),
+                    "{id}: {call} after a state forged from {} to {target} returned {}: {}",
+                    source.name(),
+                    status_name(st),
+                    inst.log.text()
+                );
+            }
+            assert_eq!(inst.reset(), OK, "{}", inst.log.text());
+            inst.init();
+            inst.step_ok(h);
+        }
+    }
+    assert!(
+        accepted >= 5,
+        "{id}: only {accepted} forged states accepted"
+    );
+}
+
+#[test]
+fn forged_states_are_refused_when_inconsistent_and_never_panic_abs() {
+    forged_states("abs");
+}
+
+#[test]
+fn forged_states_are_refused_when_inconsistent_and_never_panic_vehicle() {
+    forged_states("vehicle");
+}
+
+#[test]
+fn forged_states_are_refused_when_inconsistent_and_never_panic_occupant() {
+    forged_states("occupant");
 }

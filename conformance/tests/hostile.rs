@@ -1,8 +1,10 @@
 //! Part 2: Hostile callers: NULL and dangling pointers, NULL arrays, unknown value references,
-//! non-finite and out-of-range values, wrong instantiation arguments, bad steps, calls after
-//! fmi2Terminate / Error / Fatal, double frees. Each case checks the status and the logged reason
-//! (where there is an instance to log to), and a witness instance of the same FMU, stepped in
-//! between, must stay bit-identical to an undisturbed run and log nothing.
+//! type mismatches, non-finite and out-of-range values, outputs and fixed parameters set,
+//! wrong instantiation arguments, no logger or no callbacks at all, bad steps, calls after
+//! fmi2Terminate / Error / Fatal, panics in the model, double frees, unsupported functions.
+//! Each case checks the status and the logged reason (where there is an instance to log to),
+//! and a witness instance of the same FMU, stepped in between, must stay bit-identical to an
+//! undisturbed run and log nothing.
 //!
 //! `CONFORMANCE_PRINT=1 cargo test ... -- --nocapture` prints every (call, status, message) row
 //! (the source of docs/hostile-callers.md).
@@ -18,20 +20,25 @@ fn row(fmu: &Fmu, case: &str, st: i32, msg: &str) {
     }
 }
 
-/// Runs `body` for every FMU with a witness alongside that steps `n` times in total (some of the
-/// steps between the hostile calls, through the `&mut Witness` given to `body`), then compares
-/// the witness with an undisturbed reference run.
+/// Runs `body` for every FMU with a witness alongside (see [`witnessed`]).
 fn with_witness(n: usize, body: impl Fn(&'static Fmu, &mut Witness)) {
     for id in FMU_IDS {
-        let fmu = fmu(id);
-        let reference = Witness::reference(fmu, n);
-        let mut w = Witness::new(fmu, "witness");
-        body(fmu, &mut w);
-        let left = n - w.k.min(n);
-        w.steps(left);
-        assert_eq!(w.k, n, "{id}: the body stepped the witness too often");
-        w.assert_matches(&reference);
+        witnessed(id, n, &body);
     }
+}
+
+/// Runs `body` for FMU `id` with a witness alongside that steps `n` times in total (some of the
+/// steps between the hostile calls, through the `&mut Witness` given to `body`), then compares
+/// the witness with an undisturbed reference run.
+fn witnessed(id: &str, n: usize, body: impl Fn(&'static Fmu, &mut Witness)) {
+    let fmu = fmu(id);
+    let reference = Witness::reference(fmu, n);
+    let mut w = Witness::new(fmu, "witness");
+    body(fmu, &mut w);
+    let left = n - w.k.min(n);
+    w.steps(left);
+    assert_eq!(w.k, n, "{id}: the body stepped the witness too often");
+    w.assert_matches(&reference);
 }
 
 /// Asserts a refusal, records the row and checks that nothing else changed.
@@ -540,8 +547,31 @@ fn non_finite_values_are_refused_for_every_input_and_parameter() {
         );
         w.steps(3);
         assert_eq!(inst.exit_init(), OK, "{}", inst.log.text());
-        // Input derivatives: NaN refused (occupant interpolates; the others refuse any).
+        // After initialization (StepComplete) too, and the stored value stays.
         let u = fmu.md.inputs(VarType::Real).next().unwrap();
+        let before = inst.fingerprint();
+        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let st = inst.set_real(&[u.vr], &[x]);
+            let shown = if x.is_nan() {
+                "NaN".to_string()
+            } else {
+                format!("{x}")
+            };
+            let msg = format!("fmi2SetReal: {} = {shown} is not a finite number", u.name);
+            refused(
+                &inst,
+                &format!("fmi2SetReal({} = {shown}) after initialization", u.name),
+                st,
+                &[&msg],
+            );
+        }
+        assert_eq!(
+            inst.fingerprint(),
+            before,
+            "{}: a refused NaN was stored",
+            fmu.id
+        );
+        // Input derivatives: NaN refused (occupant interpolates; the others refuse any).
         let st = unsafe {
             (fmu.f.set_real_input_derivatives)(
                 inst.c,
@@ -582,18 +612,39 @@ fn out_of_range_parameters_are_refused_at_exit_initialization() {
                 (Some(lo), None) => lo - lo.abs().max(1.0),
                 _ => unreachable!(),
             };
-            // Accepted when set (ranges are checked when initialization ends).
+            // Accepted when set (ranges are checked when initialization ends), and read back as
+            // set: reading a parameter or an input is a plain read.
             assert_eq!(inst.set_by_name(&p.name, bad), OK, "{}", inst.log.text());
+            assert_eq!(
+                inst.read_bits(p),
+                (OK, bits_of(p.ty, bad)),
+                "{}",
+                inst.log.text()
+            );
+            let u = fmu.md.inputs(VarType::Real).next().unwrap();
+            assert_eq!(inst.read_bits(u).0, OK, "{}", inst.log.text());
+            let range = format!(
+                "[{}, {}]",
+                p.min.map_or("-inf".to_string(), |x| format!("{x}")),
+                p.max.map_or("+inf".to_string(), |x| format!("{x}"))
+            );
+            let outside = format!("{} = {bad} is outside its allowed range {range}", p.name);
             let st = inst.exit_init();
             let r = expect_refused(
                 &inst,
                 st,
                 ERROR,
-                &[
-                    "fmi2ExitInitializationMode:",
-                    &p.name,
-                    "is outside its allowed range",
-                ],
+                &[&format!("fmi2ExitInitializationMode: {outside}")],
+            );
+            // Reading an output in initialization mode calculates it, so it checks the same.
+            inst.log.clear();
+            let y = fmu.md.outputs().next().unwrap();
+            let st = inst.read_bits(y).0;
+            expect_refused(
+                &inst,
+                st,
+                ERROR,
+                &[&format!("fmi2Get{}: {outside}", y.ty.as_str())],
             );
             if n == 0 {
                 row(
@@ -619,7 +670,7 @@ fn out_of_range_parameters_are_refused_at_exit_initialization() {
 
 #[test]
 fn instantiate_refusals_and_accepted_resource_locations() {
-    with_witness(6, |fmu, w| {
+    with_witness(7, |fmu, w| {
         let base = InstantiateArgs::new(fmu, "inst");
         let cases: Vec<(&str, InstantiateArgs, String)> = vec![
             ("wrong GUID", InstantiateArgs { guid: Some("{00000000-0000-0000-0000-000000000000}".into()), ..base.clone() },
@@ -631,6 +682,8 @@ fn instantiate_refusals_and_accepted_resource_locations() {
             ("empty instance name", InstantiateArgs { name: Some(Vec::new()), ..base.clone() },
                 "fmi2Instantiate: instanceName must be a non-empty string".into()),
             ("NULL instance name", InstantiateArgs { name: None, ..base.clone() },
+                "fmi2Instantiate: instanceName must be a non-empty string".into()),
+            ("instance name of white space only", InstantiateArgs { name: Some(b" \t  ".to_vec()), ..base.clone() },
                 "fmi2Instantiate: instanceName must be a non-empty string".into()),
         ];
         for (what, args, msg) in cases {
@@ -1010,4 +1063,483 @@ fn unknown_log_category_and_status_kinds() {
         }
         w.steps(2);
     });
+}
+
+/// `x` as [`Inst::read_bits`] gives back a variable of type `ty` holding it.
+fn bits_of(ty: VarType, x: f64) -> u64 {
+    match ty {
+        VarType::Real => x.to_bits(),
+        VarType::Integer => x as i32 as u32 as u64,
+        VarType::Boolean => (x != 0.0) as u64,
+    }
+}
+
+/// fmi2Set<ty> of one value (1) on `vr`, whatever the variable's own type.
+fn set_as(inst: &mut Inst, ty: VarType, vr: Vr) -> i32 {
+    match ty {
+        VarType::Real => inst.set_real(&[vr], &[1.0]),
+        VarType::Integer => inst.set_integer(&[vr], &[1]),
+        VarType::Boolean => inst.set_boolean(&[vr], &[1]),
+    }
+}
+
+/// fmi2Get<ty> of `vr`, whatever the variable's own type.
+fn get_as(inst: &Inst, ty: VarType, vr: Vr) -> i32 {
+    match ty {
+        VarType::Real => inst.get_real(&[vr]).0,
+        VarType::Integer => inst.get_integer(&[vr]).0,
+        VarType::Boolean => inst.get_boolean(&[vr]).0,
+    }
+}
+
+const TYPES: [VarType; 3] = [VarType::Real, VarType::Integer, VarType::Boolean];
+
+/// The Get and Set functions of another type than the variable's are refused, naming the
+/// variable and both types, for the first variable of each type the FMU has (a Real input).
+fn type_mismatch(id: &str) {
+    witnessed(id, 6, |fmu, w| {
+        let mut inst = Inst::new(fmu, "mismatch");
+        inst.init();
+        let before = inst.fingerprint();
+        let mut vars: Vec<&Var> = fmu.md.inputs(VarType::Real).take(1).collect();
+        vars.extend(
+            TYPES[1..]
+                .iter()
+                .filter_map(|t| fmu.md.first(|v| v.ty == *t)),
+        );
+        for v in vars {
+            for wrong in TYPES.into_iter().filter(|t| *t != v.ty) {
+                let what = format!(
+                    "value reference {} is {} of type {}, not {}",
+                    v.vr,
+                    v.name,
+                    v.ty.as_str(),
+                    wrong.as_str()
+                );
+                let st = set_as(&mut inst, wrong, v.vr);
+                let msg = format!("fmi2Set{}: {what}", wrong.as_str());
+                refused(
+                    &inst,
+                    &format!("fmi2Set{}({})", wrong.as_str(), v.name),
+                    st,
+                    &[&msg],
+                );
+                let st = get_as(&inst, wrong, v.vr);
+                let msg = format!("fmi2Get{}: {what}", wrong.as_str());
+                refused(
+                    &inst,
+                    &format!("fmi2Get{}({})", wrong.as_str(), v.name),
+                    st,
+                    &[&msg],
+                );
+            }
+            w.step();
+        }
+        assert_eq!(
+            inst.fingerprint(),
+            before,
+            "{}: a refused call changed the instance",
+            fmu.id
+        );
+        inst.step_ok(fmu.md.step_size);
+    });
+}
+
+#[test]
+fn type_mismatch_is_refused_abs() {
+    type_mismatch("abs");
+}
+
+#[test]
+fn type_mismatch_is_refused_vehicle() {
+    type_mismatch("vehicle");
+}
+
+#[test]
+fn type_mismatch_is_refused_occupant() {
+    type_mismatch("occupant");
+}
+
+/// Setting an output (calculated) is refused in initialization mode and after it; setting a
+/// fixed parameter is refused after initialization. The message names variable, value reference
+/// and why.
+fn not_settable(id: &str) {
+    witnessed(id, 6, |fmu, w| {
+        let mut inst = Inst::new(fmu, "not_settable");
+        assert_eq!(inst.setup(None), OK);
+        assert_eq!(inst.enter_init(), OK);
+        for phase in [Reach::InitializationMode, Reach::StepComplete] {
+            let before = inst.fingerprint();
+            for y in fmu.md.outputs() {
+                let st = set_as(&mut inst, y.ty, y.vr);
+                let msg = format!(
+                    "fmi2Set{}: cannot set {} (vr {}): its causality is output",
+                    y.ty.as_str(),
+                    y.name,
+                    y.vr
+                );
+                refused(
+                    &inst,
+                    &format!(
+                        "fmi2Set{}(output {}) in {}",
+                        y.ty.as_str(),
+                        y.name,
+                        phase.name()
+                    ),
+                    st,
+                    &[&msg],
+                );
+            }
+            if phase == Reach::StepComplete {
+                let fixed = fmu
+                    .md
+                    .vars
+                    .iter()
+                    .filter(|v| v.is_parameter() && v.variability == "fixed");
+                let mut n = 0;
+                for p in fixed {
+                    let st = inst.set_by_name(&p.name, p.start.unwrap() + 1.0);
+                    let msg = format!(
+                        "fmi2Set{}: cannot set {} (vr {}): it is a fixed parameter and the instance is in state StepComplete (set parameters before fmi2ExitInitializationMode)",
+                        p.ty.as_str(),
+                        p.name,
+                        p.vr
+                    );
+                    refused(
+                        &inst,
+                        &format!(
+                            "fmi2Set{}(fixed parameter {}) in StepComplete",
+                            p.ty.as_str(),
+                            p.name
+                        ),
+                        st,
+                        &[&msg],
+                    );
+                    n += 1;
+                }
+                assert!(n > 0, "{}: no fixed parameter", fmu.id);
+            }
+            assert_eq!(
+                inst.fingerprint(),
+                before,
+                "{}: a refused set changed the instance",
+                fmu.id
+            );
+            assert_eq!(inst.machine_state().as_deref(), Some(phase.name()));
+            if phase == Reach::InitializationMode {
+                assert_eq!(inst.exit_init(), OK, "{}", inst.log.text());
+            }
+            w.steps(2);
+        }
+        inst.step_ok(fmu.md.step_size);
+    });
+}
+
+#[test]
+fn outputs_and_fixed_parameters_cannot_be_set_abs() {
+    not_settable("abs");
+}
+
+#[test]
+fn outputs_and_fixed_parameters_cannot_be_set_vehicle() {
+    not_settable("vehicle");
+}
+
+#[test]
+fn outputs_and_fixed_parameters_cannot_be_set_occupant() {
+    not_settable("occupant");
+}
+
+/// An instance made without a logger, or without any callback struct (NULL), works and refuses
+/// bad calls with fmi2Error without crashing, having nowhere to log.
+fn without_callbacks(id: &str) {
+    witnessed(id, 6, |fmu, w| {
+        for (what, with_callbacks) in [("a NULL logger", true), ("a NULL callback struct", false)] {
+            let args = InstantiateArgs {
+                with_logger: false,
+                with_callbacks,
+                ..InstantiateArgs::new(fmu, "quiet")
+            };
+            let mut inst = Inst::try_new(fmu, &args).unwrap_or_else(|l| {
+                panic!("{}: with {what}: fmi2Instantiate refused: {l:?}", fmu.id)
+            });
+            let h = fmu.md.step_size;
+            let u = fmu.md.inputs(VarType::Real).next().unwrap().vr;
+            let end = fmu.md.vr_end();
+            assert_eq!(inst.do_step(0.0, h), ERROR, "{what}: wrong state");
+            inst.init();
+            let mut d = 0.0;
+            let sts = [
+                inst.set_real(&[u], &[f64::NAN]),
+                inst.get_real(&[end]).0,
+                inst.do_step(0.0, -1.0),
+                unsafe { (fmu.f.get_real)(inst.c, std::ptr::null(), 1, &mut d) },
+                inst.set_by_name(&fmu.md.outputs().next().unwrap().name, 1.0),
+            ];
+            assert_eq!(sts, [ERROR; 5], "{}: with {what}", fmu.id);
+            w.step();
+            inst.step_ok(h);
+            inst.step_ok(h);
+            row(
+                fmu,
+                &format!("bad calls on an instance with {what}"),
+                ERROR,
+                "(nothing: nowhere to log)",
+            );
+        }
+    });
+}
+
+#[test]
+fn without_a_logger_nothing_crashes_abs() {
+    without_callbacks("abs");
+}
+
+#[test]
+fn without_a_logger_nothing_crashes_vehicle() {
+    without_callbacks("vehicle");
+}
+
+#[test]
+fn without_a_logger_nothing_crashes_occupant() {
+    without_callbacks("occupant");
+}
+
+/// A panic inside the model (the `FMI2CS_TEST_PANIC` hook, in fmi2DoStep or in
+/// fmi2ExitInitializationMode) becomes fmi2Fatal with one Fatal record; every later call on that
+/// instance returns fmi2Fatal and says so; fmi2FreeInstance works; the process goes on and a
+/// fresh instance of the same FMU works.
+fn panic_becomes_fatal(id: &str) {
+    witnessed(id, 8, |fmu, w| {
+        let h = fmu.md.step_size;
+        let u = fmu.md.inputs(VarType::Real).next().unwrap().vr;
+        let y = fmu.md.outputs().next().unwrap();
+        for function in ["fmi2DoStep", "fmi2ExitInitializationMode"] {
+            let mut inst = Inst::with_panic(fmu, "doomed", function);
+            assert_eq!(inst.setup(None), OK);
+            assert_eq!(inst.enter_init(), OK);
+            let mut st = inst.exit_init();
+            if function == "fmi2DoStep" {
+                assert_eq!(st, OK, "{}", inst.log.text());
+                st = inst.do_step(inst.t, h);
+            }
+            let msg = format!("{function}: internal error (panic: test hook: panic on purpose in {function}); the instance is unusable");
+            let r = expect_refused(&inst, st, FATAL, &[&msg]);
+            assert_eq!(r.category, "logStatusFatal");
+            let fatal = inst
+                .log
+                .records()
+                .into_iter()
+                .filter(|r| r.status == FATAL)
+                .count();
+            assert_eq!(fatal, 1, "{}: {}", fmu.id, inst.log.text());
+            row(fmu, &format!("a panic in {function}"), st, &r.message);
+            inst.log.clear();
+            w.step();
+            let (st_state, s) = inst.get_state();
+            let t = inst.t;
+            let after = [
+                ("fmi2DoStep", inst.do_step(t, h)),
+                ("fmi2GetReal", inst.read_bits(y).0),
+                ("fmi2SetReal", inst.set_real(&[u], &[0.0])),
+                ("fmi2GetFMUstate", st_state),
+                ("fmi2Terminate", inst.terminate()),
+                ("fmi2Reset", inst.reset()),
+                ("fmi2SetupExperiment", inst.setup(None)),
+            ];
+            for (call, st) in after {
+                assert_eq!(
+                    st, FATAL,
+                    "{}: {call} after the panic in {function}",
+                    fmu.id
+                );
+            }
+            assert!(s.is_null());
+            let recs = inst.log.take();
+            assert!(!recs.is_empty());
+            for r in recs {
+                assert_eq!(
+                    (r.status, r.category.as_str()),
+                    (FATAL, "logStatusFatal"),
+                    "{r}"
+                );
+                assert!(
+                    r.message
+                        .contains("refused, the instance is in state Fatal"),
+                    "{r}"
+                );
+            }
+            inst.free();
+            let mut fresh = Inst::new(fmu, "fresh");
+            fresh.init();
+            for _ in 0..3 {
+                fresh.step_ok(h);
+            }
+            assert_eq!(fresh.read_bits(y).0, OK);
+            assert!(fresh.log.records().is_empty(), "{}", fresh.log.text());
+            w.step();
+        }
+    });
+}
+
+#[test]
+fn panic_becomes_fatal_and_the_process_goes_on_abs() {
+    panic_becomes_fatal("abs");
+}
+
+#[test]
+fn panic_becomes_fatal_and_the_process_goes_on_vehicle() {
+    panic_becomes_fatal("vehicle");
+}
+
+#[test]
+fn panic_becomes_fatal_and_the_process_goes_on_occupant() {
+    panic_becomes_fatal("occupant");
+}
+
+/// Removes `FMI2CS_TEST_PANIC` when dropped (also when the test fails while it is set).
+struct UnsetPanicHook;
+impl Drop for UnsetPanicHook {
+    fn drop(&mut self) {
+        std::env::remove_var("FMI2CS_TEST_PANIC");
+    }
+}
+
+/// The panic hook is read at fmi2Instantiate: setting it afterwards does not affect the instance.
+fn panic_hook_read_at_instantiate(id: &str) {
+    let fmu = fmu(id);
+    let mut inst = Inst::new(fmu, "late_hook");
+    // Under `exclusive`: no other thread instantiates while the variable is set.
+    exclusive(|| {
+        let _unset = UnsetPanicHook;
+        std::env::set_var("FMI2CS_TEST_PANIC", "fmi2DoStep");
+        inst.init();
+        inst.step_ok(fmu.md.step_size);
+        inst.step_ok(fmu.md.step_size);
+    });
+    assert!(inst.log.records().is_empty(), "{}", inst.log.text());
+}
+
+#[test]
+fn panic_hook_is_read_at_instantiate_abs() {
+    panic_hook_read_at_instantiate("abs");
+}
+
+#[test]
+fn panic_hook_is_read_at_instantiate_vehicle() {
+    panic_hook_read_at_instantiate("vehicle");
+}
+
+#[test]
+fn panic_hook_is_read_at_instantiate_occupant() {
+    panic_hook_read_at_instantiate("occupant");
+}
+
+/// What the FMUs do not provide is refused with the reason: input derivatives beyond order 1
+/// (or any, without canInterpolateInputs), output derivatives (maxOutputDerivativeOrder = 0), a
+/// String access to an existing non-String variable. Call tracing (logCalls) names the
+/// arguments, and stops when switched off.
+fn unsupported_and_tracing(id: &str) {
+    witnessed(id, 6, |fmu, w| {
+        let mut inst = Inst::new(fmu, "unsupported");
+        inst.init();
+        let f = &fmu.f;
+        let u = fmu.md.inputs(VarType::Real).next().unwrap();
+        let y = fmu
+            .md
+            .first(|v| v.is_output() && v.ty == VarType::Real)
+            .unwrap();
+        let before = inst.fingerprint();
+        let derivative = |order: i32| unsafe {
+            (f.set_real_input_derivatives)(
+                inst.c,
+                [u.vr].as_ptr(),
+                1,
+                [order].as_ptr(),
+                [1.0].as_ptr(),
+            )
+        };
+        let st = derivative(1);
+        if fmu.md.can_interpolate_inputs {
+            assert_eq!(st, OK, "{}", inst.log.text());
+            let st = derivative(2);
+            let msg = format!("fmi2SetRealInputDerivatives: derivative order 2 for {} is not supported (only order 1)", u.name);
+            refused(&inst, "fmi2SetRealInputDerivatives(order 2)", st, &[&msg]);
+            // (The accepted derivative changed the instance: compare from here.)
+        } else {
+            refused(&inst, "fmi2SetRealInputDerivatives(order 1)", st, &["fmi2SetRealInputDerivatives: this FMU does not interpolate inputs (canInterpolateInputs=\"false\")"]);
+            assert_eq!(inst.fingerprint(), before, "{}", fmu.id);
+        }
+        let before = inst.fingerprint();
+        let mut d = [0.0];
+        let st = unsafe {
+            (f.get_real_output_derivatives)(
+                inst.c,
+                [y.vr].as_ptr(),
+                1,
+                [1].as_ptr(),
+                d.as_mut_ptr(),
+            )
+        };
+        refused(&inst, "fmi2GetRealOutputDerivatives(order 1)", st, &["fmi2GetRealOutputDerivatives: output derivatives are not provided (maxOutputDerivativeOrder=\"0\")"]);
+        let mut p = [std::ptr::null(); 1];
+        let st = unsafe { (f.get_string)(inst.c, [0].as_ptr(), 1, p.as_mut_ptr()) };
+        refused(
+            &inst,
+            "fmi2GetString(vr=0)",
+            st,
+            &["fmi2GetString: unknown value reference 0 (this FMU has no String variables)"],
+        );
+        let st = unsafe { (f.set_string)(inst.c, [0].as_ptr(), 1, [c"x".as_ptr()].as_ptr()) };
+        refused(
+            &inst,
+            "fmi2SetString(vr=0)",
+            st,
+            &["fmi2SetString: unknown value reference 0 (this FMU has no String variables)"],
+        );
+        assert!(p[0].is_null() && d[0] == 0.0, "an output was written");
+        assert_eq!(inst.fingerprint(), before, "{}", fmu.id);
+        w.steps(2);
+        // Call tracing.
+        let cats = [c"logCalls".as_ptr()];
+        assert_eq!(
+            unsafe { (f.set_debug_logging)(inst.c, 1, 1, cats.as_ptr()) },
+            OK
+        );
+        let (t, h) = (inst.t, fmu.md.step_size);
+        inst.step_ok(h);
+        let want = format!("fmi2DoStep(currentCommunicationPoint={t}, communicationStepSize={h})");
+        let r = inst
+            .log
+            .find(&[&want])
+            .unwrap_or_else(|| panic!("{}: no trace {want:?}: {}", fmu.id, inst.log.text()));
+        assert_eq!((r.status, r.category.as_str()), (OK, "logCalls"));
+        assert_eq!(
+            unsafe { (f.set_debug_logging)(inst.c, 0, 1, cats.as_ptr()) },
+            OK
+        );
+        inst.log.clear();
+        inst.step_ok(h);
+        assert!(
+            inst.log.records().is_empty(),
+            "{}: traced after logCalls was switched off: {}",
+            fmu.id,
+            inst.log.text()
+        );
+    });
+}
+
+#[test]
+fn unsupported_functions_are_refused_and_calls_traced_abs() {
+    unsupported_and_tracing("abs");
+}
+
+#[test]
+fn unsupported_functions_are_refused_and_calls_traced_vehicle() {
+    unsupported_and_tracing("vehicle");
+}
+
+#[test]
+fn unsupported_functions_are_refused_and_calls_traced_occupant() {
+    unsupported_and_tracing("occupant");
 }
