@@ -1,5 +1,5 @@
-"""Fixtures for the FMU tests. The machinery lives in fmi_helpers.py (importable from tests and from
-subprocesses); this file only wires it into pytest."""
+"""Fixtures for the FMU tests. The machinery lives in fmi_helpers.py; this file only wires it into
+pytest."""
 
 from __future__ import annotations
 

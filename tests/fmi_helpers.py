@@ -1,7 +1,9 @@
-"""Reusable helpers for testing the project's FMI 2.0 Co-Simulation FMUs with FMPy and ctypes.
+"""Helpers for the model tests of the project's FMUs with FMPy and ctypes (test_abs_fmu.py...).
 
-Nothing here is specific to one FMU: every helper takes the path of an FMU (``dist/<id>.fmu``) and
-reads its modelDescription, so the vehicle and occupant FMUs can use the same machinery.
+The hostile-caller and conformance cases of the shared FMI layer live in Rust (conformance/tests);
+these helpers serve the model tests that drive an FMU through FMPy's bindings. Nothing here is
+specific to one FMU: every helper takes the path of an FMU (``dist/<id>.fmu``) and reads its
+modelDescription.
 
 Main pieces:
 
@@ -11,7 +13,6 @@ Main pieces:
 * :class:`Instance` - one FMU instance (an FMPy ``FMU2Slave`` plus a capturing logger) with
   status-returning calls (no exceptions), variable access by name and ``expect_refused`` to check
   a refused call's status and logged message in one go.
-* :func:`panic_probe` - the FMI2CS_TEST_PANIC scenario, meant to run in a subprocess.
 """
 
 from __future__ import annotations
@@ -28,7 +29,6 @@ from pathlib import Path
 
 import fmpy
 from fmpy import calloc, free
-from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
@@ -37,7 +37,6 @@ from fmpy.fmi2 import (
     fmi2CallbackLoggerTYPE,
     fmi2CoSimulation,
     fmi2FMUstate,
-    fmi2ModelExchange,
     fmi2ValueReference,
 )
 
@@ -46,49 +45,6 @@ DIST = ROOT / "dist"
 
 fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal = 0, 1, 2, 3, 4
 STATUS_NAMES = {0: "fmi2OK", 1: "fmi2Warning", 2: "fmi2Discard", 3: "fmi2Error", 4: "fmi2Fatal"}
-
-#: The FMI 2.0 functions common to Model Exchange and Co-Simulation that FMPy binds (fmi2.py, _FMU2).
-FMI2_COMMON_FUNCTIONS = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-]
-#: The Co-Simulation functions FMPy binds (fmi2.py, FMU2Slave).
-FMI2_CS_FUNCTIONS = [
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-]
-FMI2_CS_ALL_FUNCTIONS = FMI2_COMMON_FUNCTIONS + FMI2_CS_FUNCTIONS
-
 
 def require_fmu(path) -> Path:
     """The FMU's path; fails the test (does not skip) when it has not been built."""
@@ -175,14 +131,13 @@ class LogCapture:
     fixed five arguments are enough; '%%' is turned back into '%'.
     """
 
-    def __init__(self, with_logger: bool = True):
+    def __init__(self):
         self.records: list[LogRecord] = []
         self.callbacks = fmi2CallbackFunctions()
         self._logger = fmi2CallbackLoggerTYPE(self._log)
         self._alloc = fmi2CallbackAllocateMemoryTYPE(calloc)
         self._free = fmi2CallbackFreeMemoryTYPE(free)
-        if with_logger:
-            self.callbacks.logger = self._logger
+        self.callbacks.logger = self._logger
         self.callbacks.allocateMemory = self._alloc
         self.callbacks.freeMemory = self._free
 
@@ -218,11 +173,10 @@ class Instance:
     are expected to succeed (``init``, ``step_ok``, ``get``...) assert fmi2OK and show the log if not.
     """
 
-    def __init__(self, fmu_path, name: str = "instance", logging_on: bool = False, with_logger: bool = True,
-                 instantiate: bool = True):
+    def __init__(self, fmu_path, name: str = "instance"):
         self.ex = extracted(fmu_path)
         self.name = name
-        self.log = LogCapture(with_logger=with_logger)
+        self.log = LogCapture()
         self.slave = FMU2Slave(
             guid=self.ex.md.guid,
             unzipDirectory=self.ex.unzipdir,
@@ -233,8 +187,7 @@ class Instance:
         self.time = self.ex.md.defaultExperiment.startTime if self.ex.md.defaultExperiment else 0.0
         self.time = float(self.time or 0.0)
         self._freed = False
-        if instantiate:
-            self.instantiate(logging_on=logging_on)
+        self.instantiate()
 
     # -- raw access --
     def fn(self, name):
@@ -245,19 +198,13 @@ class Instance:
         """Calls ``name(component, *args)`` and returns the status."""
         return self.fn(name)(self.c, *args)
 
-    def instantiate_raw(self, name=None, fmu_type=fmi2CoSimulation, guid=None, callbacks="default",
-                        logging_on=False):
-        """fmi2Instantiate through ctypes; returns the component (None for NULL)."""
-        name = self.name if name is None else name
-        guid = self.ex.md.guid if guid is None else guid
+    def instantiate(self):
+        """fmi2Instantiate through ctypes with this instance's name, the GUID and the capturing
+        logger; asserts a non-NULL component."""
         res = Path(self.ex.unzipdir, "resources").as_uri().encode()
-        cb = ctypes.byref(self.log.callbacks) if callbacks == "default" else callbacks
-        return self.fn("fmi2Instantiate")(
-            name.encode() if isinstance(name, str) else name, fmu_type,
-            guid.encode() if isinstance(guid, str) else guid, res, cb, 0, 1 if logging_on else 0)
-
-    def instantiate(self, logging_on=False):
-        self.c = self.instantiate_raw(logging_on=logging_on)
+        self.c = self.fn("fmi2Instantiate")(
+            self.name.encode(), fmi2CoSimulation, self.ex.md.guid.encode(), res,
+            ctypes.byref(self.log.callbacks), 0, 0)
         assert self.c, f"fmi2Instantiate returned NULL; log:\n{self.log.text()}"
         self.slave.component = self.c
         self.slave.callbacks = self.log.callbacks
@@ -303,9 +250,6 @@ class Instance:
             st = self.set_as(ty, [name], [value])
             assert st == fmi2OK, f"fmi2Set{ty}({name}={value}) returned {st}; log:\n{self.log.text()}"
 
-    def set_status(self, name, value) -> int:
-        return self.set_as(self.var(name).type, [name], [value])
-
     def get(self, *names):
         """Values by name (a scalar for one name); asserts fmi2OK. Booleans come back as bool."""
         out = []
@@ -315,9 +259,6 @@ class Instance:
             assert st == fmi2OK, f"fmi2Get{ty}({name}) returned {st}; log:\n{self.log.text()}"
             out.append(bool(vals[0]) if ty == "Boolean" else vals[0])
         return out[0] if len(out) == 1 else out
-
-    def get_all_outputs(self) -> dict:
-        return {v.name: self.get(v.name) for v in self.ex.md.modelVariables if v.causality == "output"}
 
     # -- life cycle --
     def setup(self, start=0.0, stop=None, tolerance=None) -> int:
@@ -359,13 +300,13 @@ class Instance:
         assert st == fmi2OK, f"fmi2DoStep({t}, {h}) returned {st}; log:\n{self.log.text()}"
 
     # -- expectations --
-    def expect_refused(self, status, *fragments, expected=fmi2Error, category="logStatusError", log_status=None):
+    def expect_refused(self, status, *fragments, expected=fmi2Error, category="logStatusError"):
         """Asserts the call's status and that one logged message (of that status and category, for
         this instance) contains every fragment; returns the record. Clears the log first-seen."""
         assert status == expected, (
             f"expected {STATUS_NAMES[expected]} ({expected}), got {STATUS_NAMES.get(status, status)}; "
             f"log:\n{self.log.text()}")
-        rec = self.log.find(*fragments, status=expected if log_status is None else log_status, category=category)
+        rec = self.log.find(*fragments, status=expected, category=category)
         assert rec is not None, f"no {category} message containing {fragments!r}; log:\n{self.log.text()}"
         assert rec.instance == self.name, f"message logged for instance {rec.instance!r}, not {self.name!r}"
         self.log.clear()
@@ -399,75 +340,3 @@ class Instance:
         buf = ctypes.create_string_buffer(data, len(data))
         st = self.raw("fmi2DeSerializeFMUstate", buf, len(data), ctypes.byref(state))
         return st, state
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.free()
-
-
-def status_of(call, *args) -> int:
-    """Runs an FMPy method and returns the FMI status (FMICallException -> its status)."""
-    try:
-        call(*args)
-    except FMICallException as e:
-        return e.status
-    return fmi2OK
-
-
-# ---- generic scenarios --------------------------------------------------------------------------
-
-
-def first_var(ex: Extracted, pred):
-    for v in ex.md.modelVariables:
-        if pred(v):
-            return v
-    return None
-
-
-def panic_probe(fmu_path, function: str) -> dict:
-    """The FMI2CS_TEST_PANIC scenario for one FMI function (``fmi2DoStep`` or
-    ``fmi2ExitInitializationMode``). Meant to run in a child process: it sets the environment
-    variable itself. Returns what happened as a JSON-able dict."""
-    ex = extracted(fmu_path)
-    h = ex.md.defaultExperiment.stepSize if ex.md.defaultExperiment and ex.md.defaultExperiment.stepSize else 1e-3
-    h = float(h)
-    out: dict = {}
-    os.environ["FMI2CS_TEST_PANIC"] = function
-    try:
-        inst = Instance(fmu_path, name="doomed")
-    finally:
-        del os.environ["FMI2CS_TEST_PANIC"]
-    out["setup"] = inst.setup(0.0)
-    out["enter"] = inst.enter_init()
-    out["exit"] = inst.exit_init()
-    if function == "fmi2DoStep":
-        out["panic_call"] = inst.do_step(0.0, h)
-    else:
-        out["panic_call"] = out["exit"]
-    out["log"] = [vars(r) for r in inst.log.records]
-    inst.log.clear()
-    out_var = first_var(ex, lambda v: v.causality == "output" and v.type == "Real")
-    in_var = first_var(ex, lambda v: v.causality == "input" and v.type == "Real")
-    out["after"] = {
-        "fmi2DoStep": inst.do_step(inst.time, h),
-        "fmi2GetReal": inst.get_as("Real", [out_var.valueReference])[0],
-        "fmi2SetReal": inst.set_as("Real", [in_var.valueReference], [0.0]) if in_var else 4,
-        "fmi2GetFMUstate": inst.raw("fmi2GetFMUstate", ctypes.byref(fmi2FMUstate())),
-        "fmi2Terminate": inst.raw("fmi2Terminate"),
-        "fmi2Reset": inst.raw("fmi2Reset"),
-        "fmi2SetupExperiment": inst.setup(0.0),
-    }
-    out["log_after"] = [vars(r) for r in inst.log.records]
-    inst.free()  # must not crash
-    out["freed"] = True
-    # A fresh instance in the same process works normally.
-    assert "FMI2CS_TEST_PANIC" not in os.environ
-    fresh = Instance(fmu_path, name="fresh")
-    fresh.init()
-    out["fresh_steps"] = [fresh.step(h) for _ in range(3)]
-    out["fresh_get"] = fresh.get_as("Real", [out_var.valueReference])[0]
-    out["fresh_log"] = [vars(r) for r in fresh.log.records]
-    fresh.free()
-    return out
