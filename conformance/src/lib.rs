@@ -1332,58 +1332,37 @@ mod tests {
         }
     }
 
-    #[track_caller]
-    fn refused(xml: &str, want: &str) {
-        let e = ModelDescription::parse(xml).expect_err(want);
-        assert!(e.contains(want), "{e:?} does not contain {want:?}");
-    }
-
     #[test]
     fn malformed_descriptions_are_refused_naming_what_is_wrong() {
-        refused("<fmiModelDescription guid='g'>", "not well-formed XML");
-        refused(
-            "<fmu/>",
-            "the root element is <fmu>, not <fmiModelDescription>",
-        );
-        let no_guid = ONE_LINE.replace("guid='{a&quot;b}'", "");
-        refused(&no_guid, "<fmiModelDescription> has no attribute guid");
-        let no_cs = ONE_LINE.replace("CoSimulation", "ModelExchange");
-        refused(
-            &no_cs,
-            "<fmiModelDescription> has no <CoSimulation> element",
-        );
-        let no_step = ONE_LINE.replace("stepSize='1e-3'", "");
-        refused(&no_step, "<DefaultExperiment> has no attribute stepSize");
-        let bad_stop = ONE_LINE.replace("' 2 '", "'soon'");
-        refused(
-            &bad_stop,
-            "<DefaultExperiment stopTime=\"soon\">: not a number",
-        );
-        let bad_bool = ONE_LINE.replace("canInterpolateInputs='1'", "canInterpolateInputs='yes'");
-        refused(&bad_bool, "<CoSimulation canInterpolateInputs=\"yes\">: not a boolean (allowed: true, false, 1, 0)");
-        let bad_vr = ONE_LINE.replace("valueReference='3'", "valueReference='-3'");
-        refused(&bad_vr, "ScalarVariable \"x<1>\": valueReference = \"-3\" is not an unsigned 32-bit integer (0..=4294967295)");
-        let string = ONE_LINE.replace("<Integer/>", "<String/>");
-        refused(&string, "ScalarVariable \"k\": type <String> is not supported (allowed: <Real>, <Integer>, <Boolean>)");
-        let untyped = ONE_LINE.replace("<Integer/>", "");
-        refused(&untyped, "ScalarVariable \"k\": no type element");
-        let bad_start = ONE_LINE.replace("start='0.5'", "start='half'");
-        refused(
-            &bad_start,
-            "ScalarVariable \"x<1>\": <Real start=\"half\">: not a number",
-        );
-        let bad_bool_start = ONE_LINE.replace("start='true'", "start='yes'");
-        refused(
-            &bad_bool_start,
-            "ScalarVariable \"on\": <Boolean start=\"yes\">: not a boolean",
-        );
-        let two = ONE_LINE.replace(
-            "<ModelVariables>",
-            "<DefaultExperiment stopTime='1' stepSize='1'/><ModelVariables>",
-        );
-        refused(
-            &two,
-            "<fmiModelDescription> has more than one <DefaultExperiment> element",
-        );
+        // (ONE_LINE with `from` replaced by `to`, or the whole text where `from` is empty.)
+        let cases = [
+            ("", "<fmiModelDescription guid='g'>", "not well-formed XML"),
+            ("", "<fmu/>", "the root element is <fmu>, not <fmiModelDescription>"),
+            ("guid='{a&quot;b}'", "", "<fmiModelDescription> has no attribute guid"),
+            ("CoSimulation", "ModelExchange", "<fmiModelDescription> has no <CoSimulation> element"),
+            ("stepSize='1e-3'", "", "<DefaultExperiment> has no attribute stepSize"),
+            ("' 2 '", "'soon'", "<DefaultExperiment stopTime=\"soon\">: not a number"),
+            ("canInterpolateInputs='1'", "canInterpolateInputs='yes'",
+                "<CoSimulation canInterpolateInputs=\"yes\">: not a boolean (allowed: true, false, 1, 0)"),
+            ("valueReference='3'", "valueReference='-3'",
+                "ScalarVariable \"x<1>\": valueReference = \"-3\" is not an unsigned 32-bit integer (0..=4294967295)"),
+            ("<Integer/>", "<String/>",
+                "ScalarVariable \"k\": type <String> is not supported (allowed: <Real>, <Integer>, <Boolean>)"),
+            ("<Integer/>", "", "ScalarVariable \"k\": no type element"),
+            ("start='0.5'", "start='half'", "ScalarVariable \"x<1>\": <Real start=\"half\">: not a number"),
+            ("start='true'", "start='yes'", "ScalarVariable \"on\": <Boolean start=\"yes\">: not a boolean"),
+            ("<ModelVariables>", "<DefaultExperiment stopTime='1' stepSize='1'/><ModelVariables>",
+                "<fmiModelDescription> has more than one <DefaultExperiment> element"),
+        ];
+        for (from, to, want) in cases {
+            let xml = if from.is_empty() {
+                to.to_string()
+            } else {
+                ONE_LINE.replace(from, to)
+            };
+            assert_ne!(xml, ONE_LINE, "{from:?} is not in the sample");
+            let e = ModelDescription::parse(&xml).expect_err(want);
+            assert!(e.contains(want), "{e:?} does not contain {want:?}");
+        }
     }
 }
