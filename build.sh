@@ -9,11 +9,18 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 ROOT=$(pwd)
-FMUS=(abs vehicle occupant)
-VENV="$ROOT/.venv"
+VENV="${VENV:-$ROOT/.venv}"   # a venv set in the environment is used instead (and made if missing)
 PY="$VENV/bin/python"
 
 log() { printf '\n==> %s\n' "$*"; }
+
+# The FMUs: fmus.txt, one modelIdentifier a line (`#` comments); FMU <id> is the crate fmu-<id>/
+# with library <id>, packaged as dist/<id>.fmu.
+mapfile -t FMUS < <(sed -e 's/#.*//' -e 's/^[[:space:]]*//' -e 's/[[:space:]]*$//' -e '/^$/d' fmus.txt)
+((${#FMUS[@]})) || { echo "fmus.txt lists no FMU" >&2; exit 1; }
+for id in "${FMUS[@]}"; do
+    [[ $id =~ ^[a-z][a-z0-9_]*$ ]] || { echo "fmus.txt: \"$id\" is not a valid FMU name" >&2; exit 1; }
+done
 
 # cargo on the FMU crates with their `export` feature, in a target folder of their own (so that
 # the workspace build, where the feature is off, never overwrites the packaged libraries).
@@ -57,7 +64,7 @@ build() {
     fmu_cargo build
     log "building the master (release)"
     cargo build --release --locked -p crashsim
-    log "checking the generated modelDescription files"
+    log "checking the generated files (modelDescription.xml, variables.md of each FMU, README, SSP)"
     cargo run --release --locked -q -p fmu-tools --bin gen-model-descriptions -- --check
 }
 
@@ -83,9 +90,9 @@ package() {
         local stage="target/fmu-stage/$id"
         rm -rf "$stage"
         mkdir -p "$stage/binaries/linux64" "$stage/documentation"
-        cp "modelDescription/$id.xml" "$stage/modelDescription.xml"
+        cp "fmu-$id/modelDescription.xml" "$stage/modelDescription.xml"
         cp "target/fmu/release/lib$id.so" "$stage/binaries/linux64/$id.so"
-        cp "docs/variables-$id.md" "$stage/documentation/variables.md"
+        cp "fmu-$id/variables.md" "$stage/documentation/variables.md"
         cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
         zip_folder "$stage" "$ROOT/dist/$id.fmu"
         echo "packaged dist/$id.fmu"
@@ -93,7 +100,7 @@ package() {
 }
 
 package_ssp() {
-    # dist/crash.ssp: the SSD, its parameter sets and the three FMUs under resources/.
+    # dist/crash.ssp: the SSD, its parameter sets and the study's three FMUs under resources/.
     "$PY" - "$ROOT" <<'PYEOF'
 import os, sys, zipfile
 root = sys.argv[1]

@@ -13,9 +13,17 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from fmi_helpers import DIST, Instance, extracted, require_fmu  # noqa: E402
 
-#: The FMUs the generic FMI-layer battery (test_fmi_layer.py) runs on: all of ours
-#: here; FMU_TEST_IDS=abs overrides the list for a quicker run.
-FMU_IDS = [s for s in os.environ.get("FMU_TEST_IDS", "abs,vehicle,occupant").split(",") if s]
+
+def listed_fmus() -> list[str]:
+    """The FMUs of fmus.txt at the repository root (one modelIdentifier a line, `#` comments),
+    the list build.sh packages."""
+    text = (Path(__file__).resolve().parent.parent / "fmus.txt").read_text()
+    return [name for name in (line.split("#")[0].strip() for line in text.splitlines()) if name]
+
+
+#: The FMUs the generic FMI-layer battery (test_fmi_layer.py) runs on: every FMU of fmus.txt;
+#: FMU_TEST_IDS=abs overrides the list for a quicker run.
+FMU_IDS = [s for s in os.environ.get("FMU_TEST_IDS", ",".join(listed_fmus())).split(",") if s]
 
 
 def fmu_file(fmu_id: str) -> Path:

@@ -4,7 +4,7 @@
 //! library (`target/fmu/release/lib<id>.so`, the file that `./build.sh` copies into
 //! `dist/<id>.fmu` as `binaries/linux64/<id>.so`) with `libloading`, resolves all 34 `fmi2*`
 //! functions by name, reads the GUID, the DefaultExperiment and the variables from
-//! `modelDescription/<id>.xml`, and drives instances through raw C calls, so that the tests can
+//! `fmu-<id>/modelDescription.xml`, and drives instances through raw C calls, so that the tests can
 //! pass anything a hostile master could: NULL pointers, freed pointers, foreign FMU states, NaN.
 //!
 //! Every function returns the raw `int` status (not a Rust enum), so that a status outside
@@ -69,8 +69,8 @@ pub fn status_name(s: i32) -> &'static str {
     }
 }
 
-/// The FMUs of the project.
-pub const FMU_IDS: [&str; 3] = ["abs", "vehicle", "occupant"];
+// `FMU_IDS` (the FMUs of `fmus.txt`) and the `per_fmu!` test macro, written by build.rs.
+include!(concat!(env!("OUT_DIR"), "/fmus.rs"));
 
 // ---- the C ABI as seen by an importer --------------------------------------------------------
 
@@ -389,7 +389,7 @@ pub fn library_path(id: &str) -> PathBuf {
 
 fn load(id: &'static str) -> Fmu {
     let root = workspace_root();
-    let xml_path = root.join(format!("modelDescription/{id}.xml"));
+    let xml_path = root.join(format!("fmu-{id}/modelDescription.xml"));
     let xml = std::fs::read_to_string(&xml_path)
         .unwrap_or_else(|e| panic!("{}: {e}: run ./build.sh first", xml_path.display()));
     let md = ModelDescription::parse(&xml);
@@ -452,7 +452,7 @@ fn load(id: &'static str) -> Fmu {
 
 /// The loaded FMU `id` (one of [`FMU_IDS`]); loaded once per process.
 pub fn fmu(id: &str) -> &'static Fmu {
-    static CELLS: [OnceLock<Fmu>; 3] = [OnceLock::new(), OnceLock::new(), OnceLock::new()];
+    static CELLS: [OnceLock<Fmu>; FMU_IDS.len()] = [const { OnceLock::new() }; FMU_IDS.len()];
     let i = FMU_IDS
         .iter()
         .position(|x| *x == id)

@@ -45,13 +45,27 @@ fn measure(id: &str, warmup: usize, cycles: usize, steps: usize) -> i64 {
     growth
 }
 
+/// Warm-up cycles, measured cycles and steps per cycle for FMU `id`: abs, the cheapest, gets
+/// 10,000 cycles of 5 steps; every other FMU 1,000 cycles of 2 steps.
+fn plan(id: &str) -> (usize, usize, usize) {
+    if id == "abs" {
+        (500, 10_000, 5)
+    } else {
+        (100, 1_000, 2)
+    }
+}
+
 #[test]
 fn ten_thousand_instance_cycles_do_not_grow_resident_memory() {
     const TOLERANCE: i64 = 2 * 1024 * 1024;
-    let abs = measure("abs", 500, 10_000, 5);
-    let vehicle = measure("vehicle", 100, 1_000, 2);
-    let occupant = measure("occupant", 100, 1_000, 2);
-    for (id, g) in [("abs", abs), ("vehicle", vehicle), ("occupant", occupant)] {
+    let growth: Vec<(&str, i64)> = FMU_IDS
+        .iter()
+        .map(|id| {
+            let (warmup, cycles, steps) = plan(id);
+            (*id, measure(id, warmup, cycles, steps))
+        })
+        .collect();
+    for (id, g) in growth {
         assert!(
             g < TOLERANCE,
             "{id}: resident memory grew by {g} bytes (tolerance {TOLERANCE})"

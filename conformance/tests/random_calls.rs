@@ -437,7 +437,8 @@ fn execute(fmu: &'static Fmu, reference: &[Vec<u64>], case: &Case) -> Result<usi
     Ok(calls)
 }
 
-fn fuzz(id: &str) {
+/// Random call sequences on FMU `id`.
+fn random_call_sequences(id: &str) {
     let fmu = fmu(id);
     let reference = Witness::reference(fmu, MAX_OPS);
     let budget = std::env::var("CONFORMANCE_FUZZ_SECONDS")
@@ -485,17 +486,4 @@ fn fuzz(id: &str) {
     );
 }
 
-#[test]
-fn random_call_sequences_abs() {
-    fuzz("abs");
-}
-
-#[test]
-fn random_call_sequences_vehicle() {
-    fuzz("vehicle");
-}
-
-#[test]
-fn random_call_sequences_occupant() {
-    fuzz("occupant");
-}
+per_fmu!(random_call_sequences);

@@ -456,7 +456,8 @@ fn cell(fmu: &'static Fmu, state: Reach, func: &str) -> String {
     reported
 }
 
-fn matrix(id: &str) {
+/// Every function in every reachable state of FMU `id`.
+fn state_matrix(id: &str) {
     let fmu = fmu(id);
     let mut cells = 0;
     let mut refused = 0;
@@ -488,20 +489,7 @@ fn matrix(id: &str) {
     assert_eq!(refused, expected_refused, "{id}");
 }
 
-#[test]
-fn state_matrix_abs() {
-    matrix("abs");
-}
-
-#[test]
-fn state_matrix_vehicle() {
-    matrix("vehicle");
-}
-
-#[test]
-fn state_matrix_occupant() {
-    matrix("occupant");
-}
+per_fmu!(state_matrix);
 
 /// fmi2Instantiate is the only call of the start/end column; each FMU instantiates there.
 #[test]

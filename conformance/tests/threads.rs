@@ -1,6 +1,6 @@
 //! Part 5b: Instances on many threads: 8 threads, each running its own vehicle instances for 0.2 s
-//! (plus an abs and an occupant instance), give results bit-identical to the same runs done
-//! one after the other on one thread.
+//! (plus an instance of every other FMU of the list), give results bit-identical to the same runs
+//! done one after the other on one thread.
 
 use conformance::*;
 
@@ -23,13 +23,22 @@ fn run(id: &str, seed: usize, seconds: f64) -> Vec<Vec<u64>> {
     out
 }
 
+/// The seconds FMU `id` runs in a job: the occupant, the slowest, 0.05 s; the others 0.2 s.
+fn seconds(id: &str) -> f64 {
+    if id == "occupant" {
+        0.05
+    } else {
+        0.2
+    }
+}
+
+/// Two vehicle runs, then one run of every other FMU of the list.
 fn job(seed: usize) -> Vec<Vec<Vec<u64>>> {
-    vec![
-        run("vehicle", seed, 0.2),
-        run("vehicle", seed + 100, 0.2),
-        run("abs", seed, 0.2),
-        run("occupant", seed, 0.05),
-    ]
+    let mut runs = vec![run("vehicle", seed, 0.2), run("vehicle", seed + 100, 0.2)];
+    for id in FMU_IDS.iter().filter(|id| **id != "vehicle") {
+        runs.push(run(id, seed, seconds(id)));
+    }
+    runs
 }
 
 #[test]
@@ -53,7 +62,7 @@ fn eight_threads_match_a_serial_run_bit_for_bit() {
     assert_ne!(serial[0][0], serial[1][0]);
     let steps: usize = serial.iter().flatten().map(|r| r.len()).sum();
     eprintln!(
-        "{THREADS} threads x (2 vehicle 0.2 s + abs 0.2 s + occupant 0.05 s) = {steps} steps: serial {:.2} s, parallel {:.2} s, bit-identical",
+        "{THREADS} threads x (2 vehicle 0.2 s + one run of each other FMU) = {steps} steps: serial {:.2} s, parallel {:.2} s, bit-identical",
         t_serial.as_secs_f64(),
         t_parallel.as_secs_f64()
     );

@@ -1,10 +1,23 @@
-//! Generated artefacts of every FMU: the modelDescription.xml and a Markdown table of its
-//! variables, both from the FMU's variable table.
+//! Generated files of the project's FMUs, from their variable tables, and the tools around them.
+//!
+//! Each FMU crate `fmu-<id>/` generates its own files with a three-line
+//! `examples/artefacts.rs` ([`generator!`]): `fmu-<id>/modelDescription.xml`,
+//! `fmu-<id>/variables.md` (a Markdown table of its variables) and its section of the README
+//! (between `<!-- BEGIN GENERATED: <id> -->` and `<!-- END GENERATED: <id> -->`, where the
+//! README has one). `cargo run -p fmu-<id> --example artefacts` writes them, `-- --check` only
+//! checks them, and `cargo test` runs the check. `cargo run -p fmu-tools --bin
+//! gen-model-descriptions` does that for every FMU of [`list`] and for the study's SSP system.
+//!
+//! Nothing here depends on a particular FMU: [`list`] reads the FMU list, [`ssp`] writes SSP
+//! documents for any components, and `new-fmu` scaffolds a new FMU crate.
 
+pub mod list;
+pub mod scaffold;
 pub mod ssp;
 
 use fmi2cs::{Causality, Model, VarType};
 use std::fmt::Write;
+use std::path::{Path, PathBuf};
 
 /// One generated file: path relative to the workspace root, and its content.
 pub struct Artefact {
@@ -28,7 +41,8 @@ pub fn variables_markdown<M: Model>() -> String {
     let _ = writeln!(s, "{}\n", info.description);
     let _ = writeln!(
         s,
-        "Generated from the FMU's variable table by `cargo run -p fmu-tools --bin gen-model-descriptions`; do not edit.\n"
+        "Generated from the FMU's variable table by `cargo run -p fmu-{} --example artefacts`; do not edit.\n",
+        info.model_identifier
     );
     s.push_str(&variable_tables::<M>("##"));
     s
@@ -79,8 +93,8 @@ pub fn variable_tables<M: Model>(heading: &str) -> String {
 }
 
 /// Replaces the text between `<!-- BEGIN GENERATED: id -->` and `<!-- END GENERATED: id -->`
-/// with the model's variable tables.
-pub fn fill_readme_section<M: Model>(readme: &str) -> String {
+/// with the model's variable tables; `None` when the README has no such section.
+pub fn fill_readme_section<M: Model>(readme: &str) -> Option<String> {
     let id = M::info().model_identifier;
     let begin = format!("<!-- BEGIN GENERATED: {id} -->");
     let end = format!("<!-- END GENERATED: {id} -->");
@@ -91,61 +105,130 @@ pub fn fill_readme_section<M: Model>(readme: &str) -> String {
             out.push_str("\n\n");
             out.push_str(&variable_tables::<M>("####"));
             out.push_str(&readme[e..]);
-            out
+            Some(out)
         }
-        _ => readme.to_string(),
+        _ => None,
     }
 }
 
-fn artefacts_of<M: Model>() -> Vec<Artefact> {
+/// The workspace root of the FMU crate of `M` whose manifest folder is `manifest_dir`; the
+/// folder must be `fmu-<model_identifier>`.
+pub fn workspace_of<M: Model>(manifest_dir: &str) -> Result<PathBuf, String> {
+    let dir = Path::new(manifest_dir);
     let id = M::info().model_identifier;
-    vec![
+    let folder = dir.file_name().and_then(|n| n.to_str()).unwrap_or("");
+    if folder != format!("fmu-{id}") {
+        return Err(format!(
+            "{}: the crate of the FMU with modelIdentifier \"{id}\" must be the folder fmu-{id}",
+            dir.display()
+        ));
+    }
+    dir.parent()
+        .map(Path::to_path_buf)
+        .ok_or_else(|| format!("{}: no parent folder", dir.display()))
+}
+
+/// The generated files of the model `M` in the workspace at `root`: its crate's
+/// `modelDescription.xml` and `variables.md`, and the README where it has a section for `M`.
+pub fn artefacts_of<M: Model>(root: &Path) -> Vec<Artefact> {
+    let id = M::info().model_identifier;
+    let mut all = vec![
         Artefact {
-            path: format!("modelDescription/{id}.xml"),
+            path: format!("fmu-{id}/modelDescription.xml"),
             content: fmi2cs::xml::model_description::<M>(),
         },
         Artefact {
-            path: format!("docs/variables-{id}.md"),
+            path: format!("fmu-{id}/variables.md"),
             content: variables_markdown::<M>(),
         },
-    ]
-}
-
-/// Every generated file of every FMU.
-pub fn artefacts() -> Vec<Artefact> {
-    let mut all = artefacts_of::<abs::Abs>();
-    all.extend(artefacts_of::<occupant::OccupantFmu>());
-    all.extend(artefacts_of::<vehicle::VehicleFmu>());
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    ];
     let readme = std::fs::read_to_string(root.join("README.md")).unwrap_or_default();
-    let readme = fill_readme_section::<abs::Abs>(&readme);
-    let readme = fill_readme_section::<occupant::OccupantFmu>(&readme);
-    let readme = fill_readme_section::<vehicle::VehicleFmu>(&readme);
-    let components = study_components();
-    all.push(Artefact {
-        path: "ssp/SystemStructure.ssd".to_string(),
-        content: ssp::ssd(&components, 2.0).expect("the study system is consistent"),
-    });
-    for c in &components {
+    if let Some(content) = fill_readme_section::<M>(&readme) {
         all.push(Artefact {
-            path: format!("ssp/resources/{}.ssv", c.name),
-            content: ssp::ssv(c).expect("the study parameters exist"),
+            path: "README.md".to_string(),
+            content,
         });
     }
-    all.push(Artefact {
-        path: "README.md".to_string(),
-        content: readme,
-    });
-    all.sort_by(|a, b| a.path.cmp(&b.path));
     all
 }
 
-/// The study's system: the three FMUs and the numerical settings the study binds (the physical
-/// parameters keep the FMUs' defaults; scenarios set the rest).
-pub fn study_components() -> Vec<ssp::Component> {
-    vec![
-        ssp::Component::of::<abs::Abs>("controller", vec![("sample_period", 1e-3)]),
-        ssp::Component::of::<vehicle::VehicleFmu>("vehicle", vec![("internal_step", 1e-5)]),
-        ssp::Component::of::<occupant::OccupantFmu>("occupant", vec![("internal_step", 1e-5)]),
-    ]
+/// The paths of the artefacts whose file under `root` differs from the content (or is missing).
+pub fn stale(root: &Path, artefacts: &[Artefact]) -> Vec<String> {
+    artefacts
+        .iter()
+        .filter(|a| std::fs::read_to_string(root.join(&a.path)).ok().as_ref() != Some(&a.content))
+        .map(|a| a.path.clone())
+        .collect()
+}
+
+/// Writes every stale artefact under `root`; the paths written.
+pub fn write(root: &Path, artefacts: &[Artefact]) -> Result<Vec<String>, String> {
+    let stale = stale(root, artefacts);
+    for a in artefacts.iter().filter(|a| stale.contains(&a.path)) {
+        let path = root.join(&a.path);
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        }
+        std::fs::write(&path, &a.content).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    Ok(stale)
+}
+
+/// The command that regenerates every generated file.
+pub const REGENERATE: &str = "cargo run -p fmu-tools --bin gen-model-descriptions";
+
+/// `main` of a generator: writes the artefacts under `root` (printing what it wrote), or with
+/// the argument `--check` writes nothing and exits with status 1 if any is stale.
+pub fn generator_main(root: &Path, artefacts: &[Artefact]) {
+    if std::env::args().skip(1).any(|a| a == "--check") {
+        let stale = stale(root, artefacts);
+        if !stale.is_empty() {
+            eprintln!("stale generated files: {}", stale.join(", "));
+            eprintln!("run: {REGENERATE}");
+            std::process::exit(1);
+        }
+        return;
+    }
+    match write(root, artefacts) {
+        Ok(written) => written.iter().for_each(|p| println!("wrote {p}")),
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::exit(2);
+        }
+    }
+}
+
+/// The test of a generator: every artefact equals its committed file under `root`.
+#[track_caller]
+pub fn assert_not_stale(root: &Path, artefacts: &[Artefact]) {
+    let stale = stale(root, artefacts);
+    assert!(
+        stale.is_empty(),
+        "stale generated files: {}: run `{REGENERATE}` and commit the result",
+        stale.join(", ")
+    );
+}
+
+/// The whole of an FMU crate's `examples/artefacts.rs`: `fmu_tools::generator!(my_fmu::MyFmu);`
+/// gives a `main` that writes (or with `-- --check` checks) the FMU's generated files, and a test
+/// that they are not stale (with `test = true` on the example in Cargo.toml, `cargo test` runs it).
+#[macro_export]
+macro_rules! generator {
+    ($model:ty) => {
+        fn root() -> ::std::path::PathBuf {
+            $crate::workspace_of::<$model>(env!("CARGO_MANIFEST_DIR"))
+                .unwrap_or_else(|e| panic!("{e}"))
+        }
+
+        fn main() {
+            let root = root();
+            $crate::generator_main(&root, &$crate::artefacts_of::<$model>(&root));
+        }
+
+        #[test]
+        fn generated_files_are_not_stale() {
+            let root = root();
+            $crate::assert_not_stale(&root, &$crate::artefacts_of::<$model>(&root));
+        }
+    };
 }

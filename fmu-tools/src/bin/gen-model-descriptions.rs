@@ -1,32 +1,48 @@
-//! Writes `modelDescription/<id>.xml` and `docs/variables-<id>.md` for every FMU.
+//! Writes every generated file of the project: for each FMU of `fmus.txt`, its
+//! `modelDescription.xml`, `variables.md` and README section (through `cargo run -p fmu-<id>
+//! --example artefacts`), then the study's SSP system (through `cargo run -p study-ssp`).
 //! With `--check`, writes nothing and exits 1 if any file is stale.
 
-use std::path::Path;
+use std::process::Command;
 
 fn main() {
-    let check = std::env::args().any(|a| a == "--check");
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut stale = Vec::new();
-    for a in fmu_tools::artefacts() {
-        let path = root.join(&a.path);
-        let current = std::fs::read_to_string(&path).unwrap_or_default();
-        if current == a.content {
-            continue;
+    let check = std::env::args().skip(1).any(|a| a == "--check");
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let ids = fmu_tools::list::read(&root).unwrap_or_else(|e| {
+        eprintln!("error: {e}");
+        std::process::exit(2);
+    });
+    let mut runs: Vec<Vec<String>> = ids
+        .iter()
+        .map(|id| {
+            ["-p", &format!("fmu-{id}"), "--example", "artefacts"]
+                .map(String::from)
+                .to_vec()
+        })
+        .collect();
+    runs.push(vec!["-p".to_string(), "study-ssp".to_string()]);
+    let mut failed = Vec::new();
+    for args in runs {
+        let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+        cmd.current_dir(&root).args(["run", "-q"]);
+        if !cfg!(debug_assertions) {
+            cmd.arg("--release");
         }
+        cmd.args(&args);
         if check {
-            stale.push(a.path);
-        } else {
-            if let Some(dir) = path.parent() {
-                std::fs::create_dir_all(dir).expect("create output folder");
-            }
-            std::fs::write(&path, &a.content)
-                .unwrap_or_else(|e| panic!("write {}: {e}", path.display()));
-            println!("wrote {}", a.path);
+            cmd.args(["--", "--check"]);
+        }
+        match cmd.status() {
+            Ok(s) if s.success() => {}
+            _ => failed.push(args[1].clone()),
         }
     }
-    if !stale.is_empty() {
-        eprintln!("stale generated files: {}", stale.join(", "));
-        eprintln!("run: cargo run -p fmu-tools --bin gen-model-descriptions");
+    if !failed.is_empty() {
+        eprintln!(
+            "{} failed for: {}",
+            if check { "the check" } else { "generation" },
+            failed.join(", ")
+        );
         std::process::exit(1);
     }
 }
