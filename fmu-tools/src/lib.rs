@@ -1,11 +1,11 @@
 //! Generated files of the project's FMUs, from their variable tables, and the tools around them.
 //!
-//! Each FMU crate `fmu-<id>/` generates its own files with a three-line
-//! `examples/artefacts.rs` ([`generator!`]): `fmu-<id>/modelDescription.xml`,
+//! Each FMU crate `fmu-<id>/` generates its own files with a one-line
+//! `examples/<id>-artefacts.rs` ([`generator!`]): `fmu-<id>/modelDescription.xml`,
 //! `fmu-<id>/variables.md` (a Markdown table of its variables) and its section of the README
 //! (between `<!-- BEGIN GENERATED: <id> -->` and `<!-- END GENERATED: <id> -->`, where the
-//! README has one). `cargo run -p fmu-<id> --example artefacts` writes them, `-- --check` only
-//! checks them, and `cargo test` runs the check. `cargo run -p fmu-tools --bin
+//! README has one). `cargo run -p fmu-<id> --example <id>-artefacts` writes them, `-- --check`
+//! only checks them, and `cargo test` runs the check. `cargo run -p fmu-tools --bin
 //! gen-model-descriptions` does that for every FMU of [`list`] and for the study's SSP system.
 //!
 //! Nothing here depends on a particular FMU: [`list`] reads the FMU list, [`ssp`] writes SSP
@@ -41,7 +41,7 @@ pub fn variables_markdown<M: Model>() -> String {
     let _ = writeln!(s, "{}\n", info.description);
     let _ = writeln!(
         s,
-        "Generated from the FMU's variable table by `cargo run -p fmu-{} --example artefacts`; do not edit.\n",
+        "Generated from the FMU's variable table by `cargo run -p fmu-{0} --example {0}-artefacts`; do not edit.\n",
         info.model_identifier
     );
     s.push_str(&variable_tables::<M>("##"));
@@ -209,9 +209,10 @@ pub fn assert_not_stale(root: &Path, artefacts: &[Artefact]) {
     );
 }
 
-/// The whole of an FMU crate's `examples/artefacts.rs`: `fmu_tools::generator!(my_fmu::MyFmu);`
-/// gives a `main` that writes (or with `-- --check` checks) the FMU's generated files, and a test
-/// that they are not stale (with `test = true` on the example in Cargo.toml, `cargo test` runs it).
+/// The whole of an FMU crate's `examples/<id>-artefacts.rs`:
+/// `fmu_tools::generator!(my_fmu::MyFmu);` gives a `main` that writes (or with `-- --check`
+/// checks) the FMU's generated files, and a test that they are not stale (with `test = true` on
+/// the example in Cargo.toml, `cargo test` runs it).
 #[macro_export]
 macro_rules! generator {
     ($model:ty) => {

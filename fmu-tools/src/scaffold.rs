@@ -10,7 +10,7 @@ pub const TEMPLATES: [(&str, &str); 3] = [
     ("Cargo.toml", include_str!("../templates/Cargo.toml.tmpl")),
     ("src/lib.rs", include_str!("../templates/lib.rs.tmpl")),
     (
-        "examples/artefacts.rs",
+        "examples/{{name}}-artefacts.rs",
         include_str!("../templates/artefacts.rs.tmpl"),
     ),
 ];
@@ -119,7 +119,7 @@ pub fn scaffold(root: &Path, name: &str) -> Result<Vec<PathBuf>, String> {
     let dir = root.join(format!("fmu-{name}"));
     let mut written = Vec::new();
     for (path, template) in TEMPLATES {
-        let file = dir.join(path);
+        let file = dir.join(render(path, name));
         if let Some(parent) = file.parent() {
             std::fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
         }

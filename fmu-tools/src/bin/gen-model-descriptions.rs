@@ -1,6 +1,6 @@
 //! Writes every generated file of the project: for each FMU of `fmus.txt`, its
 //! `modelDescription.xml`, `variables.md` and README section (through `cargo run -p fmu-<id>
-//! --example artefacts`), then the study's SSP system (through `cargo run -p study-ssp`).
+//! --example <id>-artefacts`), then the study's SSP system (through `cargo run -p study-ssp`).
 //! With `--check`, writes nothing and exits 1 if any file is stale.
 
 use std::process::Command;
@@ -15,9 +15,14 @@ fn main() {
     let mut runs: Vec<Vec<String>> = ids
         .iter()
         .map(|id| {
-            ["-p", &format!("fmu-{id}"), "--example", "artefacts"]
-                .map(String::from)
-                .to_vec()
+            [
+                "-p",
+                &format!("fmu-{id}"),
+                "--example",
+                &format!("{id}-artefacts"),
+            ]
+            .map(String::from)
+            .to_vec()
         })
         .collect();
     runs.push(vec!["-p".to_string(), "study-ssp".to_string()]);

@@ -28,13 +28,18 @@ fn main() {
     if !cfg!(debug_assertions) {
         cmd.arg("--release");
     }
-    cmd.args(["-p", &format!("fmu-{name}"), "--example", "artefacts"]);
+    cmd.args([
+        "-p",
+        &format!("fmu-{name}"),
+        "--example",
+        &format!("{name}-artefacts"),
+    ]);
     if !cmd.status().is_ok_and(|s| s.success()) {
         eprintln!("new-fmu: generating fmu-{name}/modelDescription.xml failed (see above)");
         exit(1);
     }
     println!(
-        "next: edit fmu-{name}/src/lib.rs, run `cargo run -p fmu-{name} --example artefacts` \
+        "next: edit fmu-{name}/src/lib.rs, run `cargo run -p fmu-{name} --example {name}-artefacts` \
          after changing its variables, and `./build.sh` to build, package and validate \
          dist/{name}.fmu"
     );

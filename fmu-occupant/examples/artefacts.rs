@@ -1,5 +1,0 @@
-//! Writes this FMU's generated files (`modelDescription.xml`, `variables.md`, its README section
-//! if the README has one): `cargo run -p fmu-occupant --example artefacts`, or with `-- --check`
-//! only checks them; as a test (`cargo test`), asserts that they are not stale.
-
-fmu_tools::generator!(occupant::OccupantFmu);
