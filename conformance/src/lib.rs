@@ -1320,7 +1320,7 @@ mod tests {
     #[test]
     fn every_model_description_of_the_project_parses_as_written_and_on_one_line() {
         for id in FMU_IDS {
-            let path = workspace_root().join(format!("modelDescription/{id}.xml"));
+            let path = workspace_root().join(format!("fmu-{id}/modelDescription.xml"));
             let Ok(xml) = std::fs::read_to_string(&path) else {
                 panic!("{}: missing: run ./build.sh first", path.display());
             };
