@@ -2,8 +2,8 @@
 //! code as the master's) over the models called in-process, with no FMI in between (no C ABI,
 //! no state machine, no value-reference or range checks, no registry, no panic guard).
 //!
-//! Each component of the plan becomes an [`InProcess`] unit of the model type this crate
-//! links for its model identifier (`abs`, `vehicle`, `occupant`): the values live in an
+//! Each component of the plan becomes an in-process unit (`InProcess`) of the model type this
+//! crate links for its model identifier (`abs`, `vehicle`, `occupant`): the values live in an
 //! [`fmi2cs::Io`], the model is a [`fmi2cs::Model`], and each FMI call of the algorithm does to
 //! them what the FMI layer's instance does. The plan's value references (from the packaged
 //! modelDescription) address the model's variable table, which [`Mono::new`] checks by name and
@@ -29,7 +29,10 @@ use vehicle::VehicleFmu;
 /// initialization, reading outputs builds the model from the current values and writes its
 /// outputs; leaving initialization builds the model that the steps advance; a step advances it
 /// with the inputs (and input derivatives) set for its start and writes its outputs.
-pub struct InProcess<M: Model> {
+///
+/// It checks nothing: the value references it gets must be its model's ([`Mono::new`] checks
+/// that the plan's are).
+struct InProcess<M: Model> {
     name: String,
     io: Io,
     start: f64,
@@ -39,7 +42,7 @@ pub struct InProcess<M: Model> {
 
 impl<M: Model> InProcess<M> {
     /// An instance named `name` with the table's start values.
-    pub fn new(name: &str) -> Self {
+    fn new(name: &str) -> Self {
         InProcess {
             name: name.to_string(),
             io: Io::from_table(M::variables()),
