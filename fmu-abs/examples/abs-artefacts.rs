@@ -1,5 +1,5 @@
-//! Writes this FMU's generated files (`modelDescription.xml`, `variables.md`, its README section
-//! if the README has one): `cargo run -p fmu-abs --example abs-artefacts`; with
-//! `-- --check`, only checks them. As a test (`cargo test`), asserts that they are not stale.
+//! Writes this FMU's generated files (`modelDescription.xml` and `variables.md`):
+//! `cargo run -p fmu-abs --example abs-artefacts`; with `-- --check`, only
+//! checks them. As a test (`cargo test`), asserts that they are not stale.
 
 fmu_tools::generator!(abs::Abs);

@@ -2,9 +2,8 @@
 //!
 //! Each FMU crate `fmu-<id>/` generates its own files with a one-line
 //! `examples/<id>-artefacts.rs` ([`generator!`]): `fmu-<id>/modelDescription.xml`,
-//! `fmu-<id>/variables.md` (a Markdown table of its variables) and its section of the README
-//! (between `<!-- BEGIN GENERATED: <id> -->` and `<!-- END GENERATED: <id> -->`, where the
-//! README has one). `cargo run -p fmu-<id> --example <id>-artefacts` writes them, `-- --check`
+//! `fmu-<id>/variables.md` (a Markdown table of its variables, which the README links to).
+//! `cargo run -p fmu-<id> --example <id>-artefacts` writes them, `-- --check`
 //! only checks them, and `cargo test` runs the check. `cargo run -p fmu-tools --bin
 //! gen-model-descriptions` does that for every FMU of [`list`] and for the study's SSP system.
 //!
@@ -92,25 +91,6 @@ pub fn variable_tables<M: Model>(heading: &str) -> String {
     s
 }
 
-/// Replaces the text between `<!-- BEGIN GENERATED: id -->` and `<!-- END GENERATED: id -->`
-/// with the model's variable tables; `None` when the README has no such section.
-pub fn fill_readme_section<M: Model>(readme: &str) -> Option<String> {
-    let id = M::info().model_identifier;
-    let begin = format!("<!-- BEGIN GENERATED: {id} -->");
-    let end = format!("<!-- END GENERATED: {id} -->");
-    match (readme.find(&begin), readme.find(&end)) {
-        (Some(b), Some(e)) if b < e => {
-            let mut out = String::with_capacity(readme.len());
-            out.push_str(&readme[..b + begin.len()]);
-            out.push_str("\n\n");
-            out.push_str(&variable_tables::<M>("####"));
-            out.push_str(&readme[e..]);
-            Some(out)
-        }
-        _ => None,
-    }
-}
-
 /// The workspace root of the FMU crate of `M` whose manifest folder is `manifest_dir`; the
 /// folder must be `fmu-<model_identifier>`.
 pub fn workspace_of<M: Model>(manifest_dir: &str) -> Result<PathBuf, String> {
@@ -128,11 +108,12 @@ pub fn workspace_of<M: Model>(manifest_dir: &str) -> Result<PathBuf, String> {
         .ok_or_else(|| format!("{}: no parent folder", dir.display()))
 }
 
-/// The generated files of the model `M` in the workspace at `root`: its crate's
-/// `modelDescription.xml` and `variables.md`, and the README where it has a section for `M`.
-pub fn artefacts_of<M: Model>(root: &Path) -> Vec<Artefact> {
+/// The generated files of the model `M`, paths relative to the workspace root: its crate's
+/// `modelDescription.xml` and `variables.md` (the README links to the latter, it does not
+/// repeat it).
+pub fn artefacts_of<M: Model>() -> Vec<Artefact> {
     let id = M::info().model_identifier;
-    let mut all = vec![
+    vec![
         Artefact {
             path: format!("fmu-{id}/modelDescription.xml"),
             content: fmi2cs::xml::model_description::<M>(),
@@ -141,15 +122,7 @@ pub fn artefacts_of<M: Model>(root: &Path) -> Vec<Artefact> {
             path: format!("fmu-{id}/variables.md"),
             content: variables_markdown::<M>(),
         },
-    ];
-    let readme = std::fs::read_to_string(root.join("README.md")).unwrap_or_default();
-    if let Some(content) = fill_readme_section::<M>(&readme) {
-        all.push(Artefact {
-            path: "README.md".to_string(),
-            content,
-        });
-    }
-    all
+    ]
 }
 
 /// The paths of the artefacts whose file under `root` differs from the content (or is missing).
@@ -223,13 +196,13 @@ macro_rules! generator {
 
         fn main() {
             let root = root();
-            $crate::generator_main(&root, &$crate::artefacts_of::<$model>(&root));
+            $crate::generator_main(&root, &$crate::artefacts_of::<$model>());
         }
 
         #[test]
         fn generated_files_are_not_stale() {
             let root = root();
-            $crate::assert_not_stale(&root, &$crate::artefacts_of::<$model>(&root));
+            $crate::assert_not_stale(&root, &$crate::artefacts_of::<$model>());
         }
     };
 }

@@ -1,5 +1,5 @@
 //! Writes every generated file of the project: for each FMU of `fmus.txt`, its
-//! `modelDescription.xml`, `variables.md` and README section (through `cargo run -p fmu-<id>
+//! `modelDescription.xml`, and `variables.md` (through `cargo run -p fmu-<id>
 //! --example <id>-artefacts`), then the study's SSP system (through `cargo run -p study-ssp`).
 //! With `--check`, writes nothing and exits 1 if any file is stale.
 
