@@ -307,20 +307,7 @@ fn reset_restores_start_values(id: &str) {
     assert!(inst.log.records().is_empty(), "{}", inst.log.text());
 }
 
-#[test]
-fn reset_restores_start_values_abs() {
-    reset_restores_start_values("abs");
-}
-
-#[test]
-fn reset_restores_start_values_vehicle() {
-    reset_restores_start_values("vehicle");
-}
-
-#[test]
-fn reset_restores_start_values_occupant() {
-    reset_restores_start_values("occupant");
-}
+per_fmu!(reset_restores_start_values);
 
 /// The shared library exports exactly the 34 FMI 2.0 Co-Simulation functions among its fmi2*
 /// symbols, each defined in it (`nm -D --defined-only`, as a linker or fmuCheck sees them).
@@ -353,17 +340,4 @@ fn exports_exactly_the_fmi2_functions(id: &str) {
     assert_eq!(exported, want, "{}", so.display());
 }
 
-#[test]
-fn exports_exactly_the_fmi2_functions_abs() {
-    exports_exactly_the_fmi2_functions("abs");
-}
-
-#[test]
-fn exports_exactly_the_fmi2_functions_vehicle() {
-    exports_exactly_the_fmi2_functions("vehicle");
-}
-
-#[test]
-fn exports_exactly_the_fmi2_functions_occupant() {
-    exports_exactly_the_fmi2_functions("occupant");
-}
+per_fmu!(exports_exactly_the_fmi2_functions);

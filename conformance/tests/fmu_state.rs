@@ -392,20 +392,7 @@ fn awkward_floats_round_trip(id: &str) {
     assert!(a.log.records().is_empty(), "{}", a.log.text());
 }
 
-#[test]
-fn awkward_floats_survive_serialization_bit_for_bit_abs() {
-    awkward_floats_round_trip("abs");
-}
-
-#[test]
-fn awkward_floats_survive_serialization_bit_for_bit_vehicle() {
-    awkward_floats_round_trip("vehicle");
-}
-
-#[test]
-fn awkward_floats_survive_serialization_bit_for_bit_occupant() {
-    awkward_floats_round_trip("occupant");
-}
+per_fmu!(awkward_floats_round_trip);
 
 /// The value of the JSON string field `key` in a serialized FMU state.
 fn field<'a>(text: &'a str, key: &str) -> &'a str {
@@ -454,20 +441,7 @@ fn foreign_buffers_refused(id: &str) {
     inst.step_ok(fmu.md.step_size);
 }
 
-#[test]
-fn foreign_buffers_are_refused_with_the_reason_abs() {
-    foreign_buffers_refused("abs");
-}
-
-#[test]
-fn foreign_buffers_are_refused_with_the_reason_vehicle() {
-    foreign_buffers_refused("vehicle");
-}
-
-#[test]
-fn foreign_buffers_are_refused_with_the_reason_occupant() {
-    foreign_buffers_refused("occupant");
-}
+per_fmu!(foreign_buffers_refused);
 
 /// The state-machine states a serialized FMU state can name.
 const STATE_NAMES: [&str; 7] = [
@@ -562,17 +536,4 @@ fn forged_states(id: &str) {
     );
 }
 
-#[test]
-fn forged_states_are_refused_when_inconsistent_and_never_panic_abs() {
-    forged_states("abs");
-}
-
-#[test]
-fn forged_states_are_refused_when_inconsistent_and_never_panic_vehicle() {
-    forged_states("vehicle");
-}
-
-#[test]
-fn forged_states_are_refused_when_inconsistent_and_never_panic_occupant() {
-    forged_states("occupant");
-}
+per_fmu!(forged_states);

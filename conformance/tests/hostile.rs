@@ -1151,20 +1151,7 @@ fn type_mismatch(id: &str) {
     });
 }
 
-#[test]
-fn type_mismatch_is_refused_abs() {
-    type_mismatch("abs");
-}
-
-#[test]
-fn type_mismatch_is_refused_vehicle() {
-    type_mismatch("vehicle");
-}
-
-#[test]
-fn type_mismatch_is_refused_occupant() {
-    type_mismatch("occupant");
-}
+per_fmu!(type_mismatch);
 
 /// Setting an output (calculated) is refused in initialization mode and after it; setting a
 /// fixed parameter is refused after initialization. The message names variable, value reference
@@ -1241,20 +1228,7 @@ fn not_settable(id: &str) {
     });
 }
 
-#[test]
-fn outputs_and_fixed_parameters_cannot_be_set_abs() {
-    not_settable("abs");
-}
-
-#[test]
-fn outputs_and_fixed_parameters_cannot_be_set_vehicle() {
-    not_settable("vehicle");
-}
-
-#[test]
-fn outputs_and_fixed_parameters_cannot_be_set_occupant() {
-    not_settable("occupant");
-}
+per_fmu!(not_settable);
 
 /// An instance made without a logger, or without any callback struct (NULL), works and refuses
 /// bad calls with fmi2Error without crashing, having nowhere to log.
@@ -1296,20 +1270,7 @@ fn without_callbacks(id: &str) {
     });
 }
 
-#[test]
-fn without_a_logger_nothing_crashes_abs() {
-    without_callbacks("abs");
-}
-
-#[test]
-fn without_a_logger_nothing_crashes_vehicle() {
-    without_callbacks("vehicle");
-}
-
-#[test]
-fn without_a_logger_nothing_crashes_occupant() {
-    without_callbacks("occupant");
-}
+per_fmu!(without_callbacks);
 
 /// A panic inside the model (the `FMI2CS_TEST_PANIC` hook, in fmi2DoStep or in
 /// fmi2ExitInitializationMode) becomes fmi2Fatal with one Fatal record; every later call on that
@@ -1388,20 +1349,7 @@ fn panic_becomes_fatal(id: &str) {
     });
 }
 
-#[test]
-fn panic_becomes_fatal_and_the_process_goes_on_abs() {
-    panic_becomes_fatal("abs");
-}
-
-#[test]
-fn panic_becomes_fatal_and_the_process_goes_on_vehicle() {
-    panic_becomes_fatal("vehicle");
-}
-
-#[test]
-fn panic_becomes_fatal_and_the_process_goes_on_occupant() {
-    panic_becomes_fatal("occupant");
-}
+per_fmu!(panic_becomes_fatal);
 
 /// Removes `FMI2CS_TEST_PANIC` when dropped (also when the test fails while it is set).
 struct UnsetPanicHook;
@@ -1426,20 +1374,7 @@ fn panic_hook_read_at_instantiate(id: &str) {
     assert!(inst.log.records().is_empty(), "{}", inst.log.text());
 }
 
-#[test]
-fn panic_hook_is_read_at_instantiate_abs() {
-    panic_hook_read_at_instantiate("abs");
-}
-
-#[test]
-fn panic_hook_is_read_at_instantiate_vehicle() {
-    panic_hook_read_at_instantiate("vehicle");
-}
-
-#[test]
-fn panic_hook_is_read_at_instantiate_occupant() {
-    panic_hook_read_at_instantiate("occupant");
-}
+per_fmu!(panic_hook_read_at_instantiate);
 
 /// What the FMUs do not provide is refused with the reason: input derivatives beyond order 1
 /// (or any, without canInterpolateInputs), output derivatives (maxOutputDerivativeOrder = 0), a
@@ -1535,17 +1470,4 @@ fn unsupported_and_tracing(id: &str) {
     });
 }
 
-#[test]
-fn unsupported_functions_are_refused_and_calls_traced_abs() {
-    unsupported_and_tracing("abs");
-}
-
-#[test]
-fn unsupported_functions_are_refused_and_calls_traced_vehicle() {
-    unsupported_and_tracing("vehicle");
-}
-
-#[test]
-fn unsupported_functions_are_refused_and_calls_traced_occupant() {
-    unsupported_and_tracing("occupant");
-}
+per_fmu!(unsupported_and_tracing);
