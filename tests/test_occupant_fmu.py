@@ -1,13 +1,14 @@
 """The occupant FMU driven through fmpy with a prescribed vehicle motion."""
 
 import os
-import shutil
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description
+from fmpy import read_model_description
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
+
+from fmi_helpers import extracted, require_fmu
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FMU = os.path.join(ROOT, "dist", "occupant.fmu")
@@ -17,11 +18,8 @@ MOTION = ["x", "v", "z", "z_dot", "z_ddot", "theta", "theta_dot", "theta_ddot"]
 
 @pytest.fixture(scope="module")
 def unzipped():
-    if not os.path.exists(FMU):
-        pytest.fail(f"{FMU} is missing: run ./build.sh")
-    d = extract(FMU)
-    yield d
-    shutil.rmtree(d, ignore_errors=True)
+    """The FMU extracted once (removed at exit by fmi_helpers)."""
+    return extracted(require_fmu(FMU)).unzipdir
 
 
 def run(unzipped, motion, t_end, h=1e-3, derivatives=True, params=None):

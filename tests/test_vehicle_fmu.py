@@ -1,13 +1,14 @@
 """The vehicle FMU alone through fmpy: the paper's validation run and braking."""
 
 import os
-import shutil
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description
+from fmpy import read_model_description
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
+
+from fmi_helpers import extracted, require_fmu
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FMU = os.path.join(ROOT, "dist", "vehicle.fmu")
@@ -15,11 +16,8 @@ FMU = os.path.join(ROOT, "dist", "vehicle.fmu")
 
 @pytest.fixture(scope="module")
 def unzipped():
-    if not os.path.exists(FMU):
-        pytest.fail(f"{FMU} is missing: run ./build.sh")
-    d = extract(FMU)
-    yield d
-    shutil.rmtree(d, ignore_errors=True)
+    """The FMU extracted once (removed at exit by fmi_helpers)."""
+    return extracted(require_fmu(FMU)).unzipdir
 
 
 def run(unzipped, params, t_end, inputs=None, h=1e-3, outputs=("x", "v", "a", "crush", "theta",

@@ -694,36 +694,63 @@ mod tests {
     //! checks, FMU states and their serialization, reset, and a model error.
 
     use super::*;
-    use crate::{ModelInfo, Variable};
+    use crate::{ModelInfo, Variable, Variables};
     use std::cell::RefCell;
     use std::ffi::CStr;
     use std::os::raw::c_char;
 
     /// The table in a module of its own, since the tests need neither the macro's `ALL` nor
     /// `def` nor the variant of the constant (they look variables up by name).
-    #[allow(dead_code)]
-    mod table {
-        use crate::Variable;
-        crate::variable_table! {
-            /// The test model's variables.
-            pub enum Var {
-                Gain = Variable::parameter("gain", 2.0, "1/s")
-                    .range(0.0, 10.0)
-                    .describe("Integrator gain"),
-                Count = Variable::integer_parameter("count", 1)
-                    .range(1.0, 10.0)
-                    .describe("Cross-checked with gain: gain * count <= 50"),
-                U = Variable::input("u", 0.0, "m")
-                    .range(-100.0, 100.0)
-                    .describe("Input, ramped across a step by its derivative"),
-                Y = Variable::output("y", "m")
-                    .describe("gain * u at the start, then y' = gain * u"),
-                Big = Variable::boolean_output("big").describe("y > 100 m"),
-                Offset = Variable::constant("offset", 3.0, "m").describe("A constant"),
-            }
-        }
+    /// The test model's parameters.
+    #[derive(crate::Variables)]
+    #[fmi(parameter, default)]
+    struct Params {
+        /// Integrator gain
+        #[fmi(start = 2.0, unit = "1/s", min = 0.0, max = 10.0)]
+        gain: f64,
+        /// Cross-checked with gain: gain * count <= 50
+        #[fmi(start = 1, min = 1, max = 10)]
+        count: i32,
     }
-    use table::Var;
+
+    /// The test model's input.
+    #[derive(crate::Variables)]
+    #[fmi(input, default)]
+    struct Inputs {
+        /// Input, ramped across a step by its derivative
+        #[fmi(start = 0.0, unit = "m", min = -100.0, max = 100.0)]
+        u: f64,
+    }
+
+    /// The test model's outputs.
+    #[derive(crate::Variables)]
+    #[fmi(output)]
+    struct Outputs {
+        /// gain * u at the start, then y' = gain * u
+        #[fmi(unit = "m")]
+        y: f64,
+        /// y > 100 m
+        big: bool,
+    }
+
+    /// A constant.
+    #[derive(crate::Variables)]
+    #[fmi(parameter, default)]
+    struct Constants {
+        /// A constant
+        #[fmi(causality = "local", variability = "constant", start = 3.0, unit = "m")]
+        offset: f64,
+    }
+
+    /// The test model's variables in value-reference order.
+    #[derive(crate::Variables)]
+    #[fmi(group)]
+    struct Vars {
+        params: Params,
+        inputs: Inputs,
+        outputs: Outputs,
+        constants: Constants,
+    }
 
     static INFO: ModelInfo = ModelInfo {
         model_identifier: "fmi2cs_state_machine_test",
@@ -750,10 +777,10 @@ mod tests {
             &INFO
         }
         fn variables() -> &'static [Variable] {
-            Var::TABLE
+            Vars::table()
         }
         fn initialize(io: &Io, _t0: f64) -> Result<Self, String> {
-            let (gain, count) = (io.real(Var::Gain), io.integer(Var::Count));
+            let Params { gain, count } = Params::read(io, Vars::PARAMS);
             if gain * count as f64 > 50.0 {
                 return Err(format!(
                     "gain * count = {} must be at most 50",
@@ -762,11 +789,14 @@ mod tests {
             }
             Ok(TestModel {
                 gain,
-                y: gain * io.real(Var::U),
+                y: gain * Inputs::read(io, Vars::INPUTS).u,
             })
         }
         fn step(&mut self, io: &Io, _t: f64, h: f64) -> Result<(), String> {
-            let (u, du) = (io.real(Var::U), io.derivative(Var::U));
+            let (u, du) = (
+                Inputs::read(io, Vars::INPUTS).u,
+                Inputs::read_derivatives(io, Vars::INPUTS).u,
+            );
             let y = self.y + self.gain * (u + 0.5 * du * h) * h;
             if y.abs() > 1000.0 {
                 return Err(format!("y = {y} m would leave [-1000, 1000] m"));
@@ -775,8 +805,8 @@ mod tests {
             Ok(())
         }
         fn outputs(&self, io: &mut Io) {
-            io.set_real(Var::Y, self.y);
-            io.set_boolean(Var::Big, self.y > 100.0);
+            let big = self.y > 100.0;
+            Outputs { y: self.y, big }.write(io, Vars::OUTPUTS);
         }
         fn check_restored(&self) -> Result<(), String> {
             if (0.0..=10.0).contains(&self.gain) {

@@ -1,12 +1,16 @@
 //! One FMI 2.0 Co-Simulation C-ABI layer for every FMU of the project.
 //!
-//! A model is plain Rust behind the small [`Model`] trait: it declares its variables with
-//! [`variable_table!`], builds itself from parameter and input values, advances with
+//! A model is plain Rust behind the small [`Model`] trait: it declares each of its variables
+//! once, as a field of a struct deriving [`Variables`] (see [`declare`]), builds itself from
+//! parameter and input values, advances with
 //! [`Model::step`] and writes its outputs. The layer does everything FMI: the exported `fmi2*`
 //! functions ([`export_fmu!`]), the state machine, value-reference and range checks, logging,
 //! panic containment, FMU state get/set/serialize, and the modelDescription.xml ([`xml`]).
 //!
 //! Nothing here allocates or formats in the `fmi2DoStep` path unless a message is logged.
+
+// The derive's generated code names `::fmi2cs`, which must resolve inside this crate too.
+extern crate self as fmi2cs;
 
 pub mod declare;
 pub mod ffi;
@@ -132,7 +136,8 @@ impl Io {
 pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// Static facts (identifier, name, default experiment).
     fn info() -> &'static ModelInfo;
-    /// The variable table, indexed by value reference (see [`variable_table!`]).
+    /// The variable table, indexed by value reference (a `#[derive(Variables)]` layout's
+    /// `table()`).
     fn variables() -> &'static [Variable];
     /// Builds the model from the parameter and input values at the start time `t0`. Values are
     /// already range-checked; cross-checks that fail return a message naming the variables.

@@ -1,8 +1,9 @@
 //! The variable table: the one source of truth for an FMU's interface.
 //!
-//! Each model declares its variables once, with [`variable_table!`](crate::variable_table), as an
-//! enum whose discriminant is the value reference. The C-ABI layer, the modelDescription.xml and the
-//! documentation tables are all generated from that table.
+//! A model declares each variable once, as a field of a struct deriving
+//! [`Variables`](crate::Variables); the derive builds the table of [`Variable`]s, indexed by value
+//! reference. The C-ABI layer, the modelDescription.xml and the documentation tables all come
+//! from that table.
 
 /// FMI 2.0 `causality` attribute.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -293,46 +294,6 @@ impl Variable {
             None => format!("[{lo}, {hi}]"),
         }
     }
-}
-
-/// Declares a model's variables as an enum (discriminant = value reference) and its table.
-///
-/// ```
-/// fmi2cs::variable_table! {
-///     /// Variables of a tiny model.
-///     pub enum Var {
-///         Gain = fmi2cs::Variable::parameter("gain", 2.0, "").range(0.0, 10.0),
-///         U = fmi2cs::Variable::input("u", 0.0, "m"),
-///         Y = fmi2cs::Variable::output("y", "m"),
-///     }
-/// }
-/// assert_eq!(Var::TABLE[Var::U as usize].name, "u");
-/// ```
-#[macro_export]
-macro_rules! variable_table {
-    ($(#[$meta:meta])* $vis:vis enum $name:ident { $( $(#[$vmeta:meta])* $var:ident = $def:expr ),* $(,)? }) => {
-        $(#[$meta])*
-        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-        #[repr(u32)]
-        $vis enum $name { $( $(#[$vmeta])* $var ),* }
-
-        impl $name {
-            /// Every variable, indexed by value reference.
-            pub const TABLE: &'static [$crate::Variable] = &[ $( $def ),* ];
-            /// Every variant, in value-reference order.
-            pub const ALL: &'static [$name] = &[ $( $name::$var ),* ];
-            /// The variable's definition.
-            pub const fn def(self) -> &'static $crate::Variable {
-                &Self::TABLE[self as usize]
-            }
-        }
-
-        impl From<$name> for $crate::ValueRef {
-            fn from(v: $name) -> $crate::ValueRef {
-                v as $crate::ValueRef
-            }
-        }
-    };
 }
 
 #[cfg(test)]
