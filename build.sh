@@ -48,7 +48,7 @@ install_prerequisites() {
     command -v cargo >/dev/null || { echo "cargo not found: install Rust (rustup) first" >&2; exit 1; }
     # Python venv with fmpy and pytest, pinned in tests/requirements.txt.
     if [[ ! -x "$PY" ]]; then
-        log "creating Python venv in .venv"
+        log "creating Python venv in $VENV"
         python3 -m venv "$VENV"
     fi
     if ! "$PY" -c "import fmpy, pytest, numpy" >/dev/null 2>&1 \

@@ -3,7 +3,7 @@
 //! `per_fmu!` macro that writes one `#[test]` per listed FMU for a check.
 
 #[path = "../fmu-tools/src/list.rs"]
-#[allow(dead_code)]
+#[allow(dead_code)] // what the build script does not use of the shared reader
 mod list;
 
 use std::fmt::Write;

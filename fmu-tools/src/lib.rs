@@ -174,6 +174,18 @@ pub fn write(root: &Path, artefacts: &[Artefact]) -> Result<Vec<String>, String>
     Ok(stale)
 }
 
+/// `cargo run -q` in the workspace at `root`, with `--release` when this tool was built so (the
+/// generators run one another through cargo, so that each FMU crate builds its own generator).
+pub fn cargo_run(root: &Path) -> std::process::Command {
+    let mut cmd =
+        std::process::Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    cmd.current_dir(root).args(["run", "-q"]);
+    if !cfg!(debug_assertions) {
+        cmd.arg("--release");
+    }
+    cmd
+}
+
 /// The command that regenerates every generated file.
 pub const REGENERATE: &str = "cargo run -p fmu-tools --bin gen-model-descriptions";
 

@@ -3,8 +3,6 @@
 //! --example <id>-artefacts`), then the study's SSP system (through `cargo run -p study-ssp`).
 //! With `--check`, writes nothing and exits 1 if any file is stale.
 
-use std::process::Command;
-
 fn main() {
     let check = std::env::args().skip(1).any(|a| a == "--check");
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
@@ -12,34 +10,24 @@ fn main() {
         eprintln!("error: {e}");
         std::process::exit(2);
     });
-    let mut runs: Vec<Vec<String>> = ids
+    // (package, arguments after it)
+    let mut runs: Vec<(String, Vec<String>)> = ids
         .iter()
         .map(|id| {
-            [
-                "-p",
-                &format!("fmu-{id}"),
-                "--example",
-                &format!("{id}-artefacts"),
-            ]
-            .map(String::from)
-            .to_vec()
+            let example = vec!["--example".to_string(), format!("{id}-artefacts")];
+            (format!("fmu-{id}"), example)
         })
         .collect();
-    runs.push(vec!["-p".to_string(), "study-ssp".to_string()]);
+    runs.push(("study-ssp".to_string(), Vec::new()));
     let mut failed = Vec::new();
-    for args in runs {
-        let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-        cmd.current_dir(&root).args(["run", "-q"]);
-        if !cfg!(debug_assertions) {
-            cmd.arg("--release");
-        }
-        cmd.args(&args);
+    for (package, args) in runs {
+        let mut cmd = fmu_tools::cargo_run(&root);
+        cmd.args(["-p", &package]).args(&args);
         if check {
             cmd.args(["--", "--check"]);
         }
-        match cmd.status() {
-            Ok(s) if s.success() => {}
-            _ => failed.push(args[1].clone()),
+        if !cmd.status().is_ok_and(|s| s.success()) {
+            failed.push(package);
         }
     }
     if !failed.is_empty() {

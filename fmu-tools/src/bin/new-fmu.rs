@@ -4,7 +4,7 @@
 //! of the build reads), and generates the crate's `modelDescription.xml` and `variables.md`.
 //! Refuses, writing nothing, a name that is invalid or already taken.
 
-use std::process::{exit, Command};
+use std::process::exit;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -23,11 +23,7 @@ fn main() {
         fmu_tools::list::FILE
     );
     // Builds the new crate and writes its generated files (this also adds it to Cargo.lock).
-    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    cmd.current_dir(&root).args(["run", "-q"]);
-    if !cfg!(debug_assertions) {
-        cmd.arg("--release");
-    }
+    let mut cmd = fmu_tools::cargo_run(&root);
     cmd.args([
         "-p",
         &format!("fmu-{name}"),
