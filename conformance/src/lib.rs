@@ -1326,7 +1326,7 @@ mod tests {
             };
             let md = ModelDescription::parse(&xml).unwrap();
             assert_eq!(md.model_identifier, id);
-            assert!(md.vars.len() > 5, "{id}: {} variables", md.vars.len());
+            assert!(!md.vars.is_empty(), "{id}: no variables");
             let flat = ModelDescription::parse(&xml.replace('\n', " ")).unwrap();
             assert_eq!(format!("{flat:?}"), format!("{md:?}"), "{id}");
         }

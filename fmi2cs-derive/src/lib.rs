@@ -375,9 +375,9 @@ fn expand(input: &DeriveInput) -> syn::Result<Ts> {
                         for i in 0..(#len) {
                             ::fmi2cs::declare::declare_scalar(out, ::fmi2cs::declare::ScalarDecl {
                                 ty: #ty, causality: #causality, variability: #variability,
-                                name: ::std::format!("{}{}_{}", prefix, #name, i + 1),
+                                name: #name, index: ::core::option::Option::Some(i + 1), prefix,
                                 start: start.map(|s| #start), min: #min, max: #max, unit: #unit,
-                                description: #doc.replace("{i}", &(i + 1).to_string()),
+                                description: #doc,
                                 context,
                             });
                         }
@@ -396,9 +396,9 @@ fn expand(input: &DeriveInput) -> syn::Result<Ts> {
                     declare.push(quote! {
                         ::fmi2cs::declare::declare_scalar(out, ::fmi2cs::declare::ScalarDecl {
                             ty: #ty, causality: #causality, variability: #variability,
-                            name: ::std::format!("{}{}", prefix, #name),
+                            name: #name, index: ::core::option::Option::None, prefix,
                             start: start.map(|s| #start), min: #min, max: #max, unit: #unit,
-                            description: ::std::string::String::from(#doc),
+                            description: #doc,
                             context,
                         });
                     });
@@ -471,13 +471,16 @@ fn expand(input: &DeriveInput) -> syn::Result<Ts> {
             }
 
             fn table() -> &'static [::fmi2cs::Variable] {
-                static TABLE: ::std::sync::OnceLock<::std::vec::Vec<::fmi2cs::Variable>> =
-                    ::std::sync::OnceLock::new();
+                // In static memory, not on the heap: an FMU library that a master unloads
+                // (dlclose) leaves nothing behind (the names it builds are interned likewise).
+                static TABLE: ::std::sync::OnceLock<
+                    [::fmi2cs::Variable; <#ident as ::fmi2cs::Variables>::COUNT],
+                > = ::std::sync::OnceLock::new();
                 TABLE.get_or_init(|| {
                     let mut out = ::std::vec::Vec::new();
                     let d = <Self as ::fmi2cs::Variables>::defaults();
                     <Self as ::fmi2cs::Variables>::declare(d.as_ref(), "", "", &mut out);
-                    out
+                    ::core::array::from_fn(|i| out[i])
                 })
             }
 

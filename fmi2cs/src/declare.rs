@@ -116,23 +116,60 @@ pub struct ScalarDecl<'a> {
     pub ty: VarType,
     pub causality: Causality,
     pub variability: Option<Variability>,
-    pub name: String,
+    /// The field's name (or its `name` attribute); with `prefix` and `index` the FMI name is
+    /// `<prefix><name>` or `<prefix><name>_<index>`.
+    pub name: &'static str,
+    pub index: Option<usize>,
+    pub prefix: &'a str,
     pub start: Option<f64>,
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub unit: &'static str,
-    pub description: String,
+    /// The doc's first paragraph; `{i}` in it stands for `index`.
+    pub description: &'static str,
     pub context: &'a str,
 }
 
-fn leak(s: String) -> &'static str {
-    Box::leak(s.into_boxed_str())
+/// Static storage for the names and descriptions the derive composes at run time (prefixed or
+/// numbered ones), so that no table points into the heap: an FMU library that a master unloads
+/// with `dlclose` leaves no memory behind (the GUID is kept the same way, see
+/// [`crate::xml::guid_of`]). Each table is built once per process, so the space is bounded.
+struct Arena {
+    bytes: std::cell::UnsafeCell<[u8; ARENA_BYTES]>,
+    used: std::sync::Mutex<usize>,
+}
+
+const ARENA_BYTES: usize = 1 << 16;
+
+// SAFETY: bytes are written only under the `used` lock, each range once, before the `&str` over
+// it is handed out; handed-out ranges are never written again.
+unsafe impl Sync for Arena {}
+
+static ARENA: Arena = Arena {
+    bytes: std::cell::UnsafeCell::new([0; ARENA_BYTES]),
+    used: std::sync::Mutex::new(0),
+};
+
+/// `s` as a `&'static str` in the arena (on the heap, leaked, if the arena is full).
+fn intern(s: String) -> &'static str {
+    let mut used = ARENA.used.lock().unwrap_or_else(|e| e.into_inner());
+    let (start, n) = (*used, s.len());
+    if ARENA_BYTES - start < n {
+        return Box::leak(s.into_boxed_str());
+    }
+    *used += n;
+    // SAFETY: [start, start + n) lies inside the arena, was never handed out, and is written
+    // here once under the lock; it holds a copy of valid UTF-8.
+    unsafe {
+        let at = (ARENA.bytes.get() as *mut u8).add(start);
+        std::ptr::copy_nonoverlapping(s.as_ptr(), at, n);
+        std::str::from_utf8_unchecked(std::slice::from_raw_parts(at, n))
+    }
 }
 
 /// Appends one derived scalar with the attributes the FMI 2.0 standard expects for its
 /// causality: parameters fixed and exact, inputs continuous (Reals) or discrete, outputs
-/// calculated (no start), continuous Reals unless declared discrete. Each table is built once
-/// per process, so the leaked names and descriptions are bounded.
+/// calculated (no start), continuous Reals unless declared discrete.
 #[doc(hidden)]
 pub fn declare_scalar(out: &mut Vec<Variable>, d: ScalarDecl) {
     let continuous = if d.ty == VarType::Real {
@@ -146,13 +183,24 @@ pub fn declare_scalar(out: &mut Vec<Variable>, d: ScalarDecl) {
         Causality::Output => (continuous, Some(Initial::Calculated), None),
         _ => (continuous, Some(Initial::Exact), d.start),
     };
-    let description = if d.context.is_empty() {
-        d.description
-    } else {
-        format!("{}: {}", d.context, d.description)
+    let name = match (d.prefix, d.index) {
+        ("", None) => d.name,
+        (p, None) => intern(format!("{p}{}", d.name)),
+        (p, Some(i)) => intern(format!("{p}{}_{i}", d.name)),
+    };
+    let doc = match d.index {
+        Some(i) if d.description.contains("{i}") => {
+            std::borrow::Cow::Owned(d.description.replace("{i}", &i.to_string()))
+        }
+        _ => std::borrow::Cow::Borrowed(d.description),
+    };
+    let description = match (d.context, doc) {
+        ("", std::borrow::Cow::Borrowed(s)) => s,
+        ("", std::borrow::Cow::Owned(s)) => intern(s),
+        (c, s) => intern(format!("{c}: {s}")),
     };
     out.push(Variable {
-        name: leak(d.name),
+        name,
         ty: d.ty,
         causality: d.causality,
         variability: d.variability.unwrap_or(variability),
@@ -161,7 +209,7 @@ pub fn declare_scalar(out: &mut Vec<Variable>, d: ScalarDecl) {
         min: d.min,
         max: d.max,
         unit: (!d.unit.is_empty()).then_some(d.unit),
-        description: leak(description),
+        description,
     });
 }
 
