@@ -83,7 +83,7 @@ pub fn run_units<'p>(
     let grid = Grid::new(&settings)?;
     let units = set_up(plan, overrides, &grid, instantiate)?;
     let mut system = Coupled::new(plan, units, &settings);
-    system.initialize()?;
+    system.initialize(grid.start)?;
     sink(grid.start, &system.curr)?;
     for k in 0..grid.steps {
         system.step(grid.time(k))?;
@@ -222,7 +222,12 @@ impl<'p> Coupled<'p> {
 
     /// Propagates the outputs twice in component order (so that outputs that depend on inputs
     /// settle), leaves initialization mode and reads the initial outputs.
-    fn initialize(&mut self) -> Result<(), Error> {
+    fn initialize(&mut self, start: f64) -> Result<(), Error> {
+        self.initialize_units()
+            .map_err(|e| Error::new(format!("in initialization at t = {start}: {e}")))
+    }
+
+    fn initialize_units(&mut self) -> Result<(), Error> {
         for _ in 0..2 {
             for i in 0..self.units.len() {
                 self.set_inputs(i, Feed::Initialization)?;
@@ -242,12 +247,11 @@ impl<'p> Coupled<'p> {
     /// gives its outputs.
     fn step(&mut self, t: f64) -> Result<(), Error> {
         self.prev.copy_from_slice(&self.curr);
+        let at = |t: f64| move |e: Error| Error::new(format!("at t = {t}: {e}"));
         for i in 0..self.units.len() {
-            self.set_inputs(i, Feed::Step)?;
-            self.units[i]
-                .do_step(t, self.h)
-                .map_err(|e| Error::new(format!("at t = {t}: {e}")))?;
-            self.read_outputs(i)?;
+            self.set_inputs(i, Feed::Step).map_err(at(t))?;
+            self.units[i].do_step(t, self.h).map_err(at(t))?;
+            self.read_outputs(i).map_err(at(t + self.h))?;
         }
         Ok(())
     }
@@ -291,7 +295,37 @@ impl<'p> Coupled<'p> {
     fn read_outputs(&mut self, i: usize) -> Result<(), Error> {
         let o = self.offsets[i];
         let w = self.plan.outputs[i].len();
-        self.readers[i].read(self.units[i].as_mut(), &mut self.curr[o..o + w])
+        self.readers[i].read(self.units[i].as_mut(), &mut self.curr[o..o + w])?;
+        // A value that is not a number goes no further (not to an input, not to the results):
+        // the error names the component and the output it came from.
+        if let Some(k) = self.curr[o..o + w].iter().position(|x| !x.is_finite()) {
+            return Err(Error::new(format!(
+                "{}: output {} = {} is not a finite number{}",
+                self.plan.names[i],
+                self.plan.outputs[i][k].name,
+                self.curr[o + k],
+                self.feeds(i, k)
+            )));
+        }
+        Ok(())
+    }
+
+    /// `" (it feeds a.x, b.y)"`: the inputs output `k` of component `i` is connected to.
+    fn feeds(&self, i: usize, k: usize) -> String {
+        let mut to = Vec::new();
+        for (d, links) in self.plan.links.iter().enumerate() {
+            for l in links.iter().filter(|l| l.src == i && l.src_out == k) {
+                let fmu = &self.plan.fmus[d];
+                if let Some(v) = fmu.vars.iter().find(|v| v.vr == l.dst_vr && v.ty == l.ty) {
+                    to.push(format!("{}.{}", self.plan.names[d], v.name));
+                }
+            }
+        }
+        if to.is_empty() {
+            String::new()
+        } else {
+            format!(" (it feeds {})", to.join(", "))
+        }
     }
 }
 

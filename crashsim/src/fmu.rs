@@ -44,6 +44,9 @@ pub struct VarInfo {
     pub causality: String,
     pub ty: Ty,
     pub unit: Option<String>,
+    /// The `min` and `max` of a Real or Integer variable, if the modelDescription gives them.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
 }
 
 /// A loaded FMU: its description and its binary.
@@ -73,22 +76,42 @@ fn causality_name(c: &fmi::fmi2::schema::Causality) -> String {
     out
 }
 
-/// Units and `canInterpolateInputs` are read from the modelDescription directly: the `fmi`
-/// crate's schema does not expose a Real's `unit` attribute.
-fn read_units(xml: &str) -> Result<(HashMap<String, String>, bool), String> {
+/// The unit, `min` and `max` of a variable's type element.
+#[derive(Default)]
+struct TypeAttrs {
+    unit: Option<String>,
+    min: Option<f64>,
+    max: Option<f64>,
+}
+
+/// Units, ranges and `canInterpolateInputs` are read from the modelDescription directly: the
+/// `fmi` crate's schema does not expose a Real's `unit` attribute.
+fn read_units(xml: &str) -> Result<(HashMap<String, TypeAttrs>, bool), String> {
     let doc = roxmltree::Document::parse(xml).map_err(|e| e.to_string())?;
     let mut units = HashMap::new();
     for sv in doc
         .descendants()
         .filter(|n| n.has_tag_name("ScalarVariable"))
     {
-        if let (Some(name), Some(unit)) = (
-            sv.attribute("name"),
-            sv.children()
-                .find(|c| c.has_tag_name("Real"))
-                .and_then(|r| r.attribute("unit")),
-        ) {
-            units.insert(name.to_string(), unit.to_string());
+        let Some(name) = sv.attribute("name") else {
+            continue;
+        };
+        if let Some(t) = sv
+            .children()
+            .find(|c| c.has_tag_name("Real") || c.has_tag_name("Integer"))
+        {
+            let num = |a: &str| t.attribute(a).and_then(|x| x.trim().parse::<f64>().ok());
+            units.insert(
+                name.to_string(),
+                TypeAttrs {
+                    unit: t
+                        .has_tag_name("Real")
+                        .then(|| t.attribute("unit").map(str::to_string))
+                        .flatten(),
+                    min: num("min"),
+                    max: num("max"),
+                },
+            );
         }
     }
     let interp = doc
@@ -116,7 +139,7 @@ impl Fmu {
         let xml_path = import.archive_path().join("modelDescription.xml");
         let xml = std::fs::read_to_string(&xml_path)
             .map_err(|e| Error::new(ctx(&format!("modelDescription.xml: {e}"))))?;
-        let (units, can_interpolate_inputs) = read_units(&xml)
+        let (mut units, can_interpolate_inputs) = read_units(&xml)
             .map_err(|e| Error::new(ctx(&format!("modelDescription.xml does not parse: {e}"))))?;
         let mut vars = Vec::new();
         for v in &md.model_variables.variables {
@@ -128,12 +151,15 @@ impl Fmu {
                 E::String => Ty::String,
                 E::Enumeration => Ty::Enumeration,
             };
+            let attrs = units.remove(&v.name).unwrap_or_default();
             vars.push(VarInfo {
                 name: v.name.clone(),
                 vr: v.value_reference,
                 causality: causality_name(&v.causality),
                 ty,
-                unit: units.get(&v.name).cloned(),
+                unit: attrs.unit,
+                min: attrs.min,
+                max: attrs.max,
             });
         }
         let by_name = vars

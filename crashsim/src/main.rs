@@ -1,86 +1,113 @@
 //! `crashsim`: runs the crash study (or any scenario) from the SSP system and its FMUs.
+//!
+//! The command line is parsed by `clap` (derive): `crashsim --help`, `crashsim --version` and
+//! `crashsim <command> --help` print and exit 0; a usage error exits 2, a refused or failed run
+//! exits 1 with a message on stderr. Every value is checked where it enters (see
+//! `docs/master-refusals.md`). Results go to stdout; progress goes to stderr when it is a
+//! terminal (`indicatif`); a closed stdout (`crashsim scenarios | head -1`) ends the program
+//! quietly.
 
+use clap::{Args, Parser, Subcommand};
 use crashsim::cosim::Plan;
 use crashsim::scenario::{self, Scenario};
 use crashsim::ssd::System;
 use crashsim::study::{self, Outcome};
 use crashsim::Error;
+use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
-const USAGE: &str = "usage:
-  crashsim study [--ssp FILE] [--out DIR] [--scenario FILE.json ...] [--only ID,ID] [--controller FMU] [--step H] [--jobs N]
-      Runs the scenarios (default: the paper's validation run and cases 1-5) and writes
-      DIR/<id>.csv, DIR/<id>.ssv, DIR/summary.json and DIR/summary.md (default DIR: results).
-  crashsim check [--ssp FILE] [--controller FMU]
-      Loads the system and checks every connection and parameter binding, then exits.
-  crashsim scenarios
-      Prints the built-in scenarios as JSON (a starting point for your own).
+/// Co-simulation master of the crash FMUs: reads an SSP system, checks it against its FMUs and
+/// runs the study's scenarios through the FMI 2.0 API.
+#[derive(Parser, Debug)]
+#[command(name = "crashsim", version, propagate_version = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
 
-  --ssp FILE         the system (default: dist/crash.ssp)
-  --controller FMU   use this controller FMU instead of the system's (same contract variables)
-  --step H           communication step for every scenario, s
-  --jobs N           scenarios run in parallel (default: the number of cores)";
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Runs the scenarios (default: the paper's validation run and cases 1-5) and writes
+    /// OUT/<id>.csv, OUT/<id>.ssv, OUT/summary.json and OUT/summary.md.
+    Study(StudyArgs),
+    /// Loads the system, checks every connector, connection and parameter binding against the
+    /// FMUs, instantiates each FMU once (its GUID), then exits.
+    Check(SystemArgs),
+    /// Prints the built-in scenarios as JSON (a starting point for your own: `--scenario`
+    /// reads this list, or one scenario object).
+    Scenarios,
+}
 
-struct Args {
-    command: String,
+#[derive(Args, Debug)]
+struct SystemArgs {
+    /// The system: an .ssp archive or a folder holding SystemStructure.ssd.
+    #[arg(long, value_name = "FILE", default_value = "dist/crash.ssp")]
     ssp: PathBuf,
-    out: PathBuf,
-    scenarios: Vec<PathBuf>,
-    only: Option<Vec<String>>,
+    /// Use this controller FMU instead of the system's (same contract variables).
+    #[arg(long, value_name = "FMU")]
     controller: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+struct StudyArgs {
+    #[command(flatten)]
+    system: SystemArgs,
+    /// Folder of the results.
+    #[arg(long, value_name = "DIR", default_value = "results")]
+    out: PathBuf,
+    /// Scenario file: a JSON list of scenarios (as `crashsim scenarios` prints) or one
+    /// scenario object. Repeat for several files. Default: the built-in scenarios.
+    #[arg(long = "scenario", value_name = "FILE.json")]
+    scenarios: Vec<PathBuf>,
+    /// Run only these scenarios (comma-separated ids).
+    #[arg(long, value_name = "ID,ID", value_delimiter = ',')]
+    only: Option<Vec<String>>,
+    /// Communication step for every scenario, s (the range of a scenario's
+    /// communication_step: 1e-6 to 0.1).
+    #[arg(long, value_name = "H", value_parser = parse_step)]
     step: Option<f64>,
-    jobs: usize,
+    /// Scenarios run in parallel (default: the number of cores).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=1024))]
+    jobs: Option<u64>,
+    /// Run even if the CSV files are estimated above the output limit (1 GB for the whole
+    /// study).
+    #[arg(long)]
+    force: bool,
 }
 
-fn parse() -> Result<Args, Error> {
-    let mut it = std::env::args().skip(1);
-    let command = it.next().ok_or_else(|| Error::new(USAGE))?;
-    let mut a = Args {
-        command,
-        ssp: PathBuf::from("dist/crash.ssp"),
-        out: PathBuf::from("results"),
-        scenarios: Vec::new(),
-        only: None,
-        controller: None,
-        step: None,
-        jobs: std::thread::available_parallelism()
-            .map(|n| n.get())
-            .unwrap_or(1),
-    };
-    while let Some(flag) = it.next() {
-        let mut value = || {
-            it.next()
-                .ok_or_else(|| Error::new(format!("{flag} needs a value\n{USAGE}")))
-        };
-        match flag.as_str() {
-            "--ssp" => a.ssp = value()?.into(),
-            "--out" => a.out = value()?.into(),
-            "--scenario" => a.scenarios.push(value()?.into()),
-            "--only" => a.only = Some(value()?.split(',').map(str::to_string).collect()),
-            "--controller" => a.controller = Some(value()?.into()),
-            "--step" => {
-                let v = value()?;
-                a.step = Some(
-                    v.parse()
-                        .map_err(|_| Error::new(format!("--step {v}: not a number")))?,
-                )
-            }
-            "--jobs" => {
-                let v = value()?;
-                a.jobs = v
-                    .parse()
-                    .ok()
-                    .filter(|&n| n > 0)
-                    .ok_or_else(|| Error::new(format!("--jobs {v}: not a positive integer")))?
-            }
-            "-h" | "--help" => return Err(Error::new(USAGE)),
-            other => return Err(Error::new(format!("unknown argument {other}\n{USAGE}"))),
-        }
+/// `--step`: a number in the range a scenario file's `communication_step` has.
+fn parse_step(text: &str) -> Result<f64, String> {
+    let (lo, hi) = scenario::STEP_RANGE;
+    let h: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("{text:?} is not a number (a communication step in s)"))?;
+    if !(h.is_finite() && (lo..=hi).contains(&h)) {
+        return Err(format!(
+            "{h} s is outside the allowed range [{lo}, {hi}] s of a communication step"
+        ));
     }
-    Ok(a)
+    Ok(h)
 }
 
-fn load(args: &Args) -> Result<(System, Plan), Error> {
+/// Largest estimated size of a study's CSV files without `--force`, bytes (1 GB).
+const OUTPUT_LIMIT: f64 = 1e9;
+
+/// Bytes per value of a results CSV, for the estimate: the mean over the paper's study (the
+/// shortest round-trip text of an `f64`, and its separator).
+const BYTES_PER_VALUE: f64 = 20.0;
+
+/// Estimated size of the CSV files of `list` (every communication point of every full run,
+/// `columns` values per row with the time), bytes.
+fn estimated_csv_bytes(list: &[Scenario], columns: usize) -> f64 {
+    list.iter()
+        .map(|s| (study::full_run_settings(s).steps() + 1) as f64)
+        .sum::<f64>()
+        * (columns + 1) as f64
+        * BYTES_PER_VALUE
+}
+
+fn load(args: &SystemArgs) -> Result<(System, Plan), Error> {
     let mut system = System::read(&args.ssp)?;
     if let Some(c) = &args.controller {
         system.replace_fmu("controller", c)?;
@@ -89,7 +116,9 @@ fn load(args: &Args) -> Result<(System, Plan), Error> {
     Ok((system, plan))
 }
 
-fn scenarios(args: &Args) -> Result<Vec<Scenario>, Error> {
+/// The scenarios of the study: the files' (or the built-in ones), the `--only` selection, with
+/// `--step` applied; ids unique.
+fn scenarios(args: &StudyArgs) -> Result<Vec<Scenario>, Error> {
     let mut list = if args.scenarios.is_empty() {
         scenario::paper()
     } else {
@@ -97,38 +126,140 @@ fn scenarios(args: &Args) -> Result<Vec<Scenario>, Error> {
         for p in &args.scenarios {
             let text = std::fs::read_to_string(p)
                 .map_err(|e| Error::new(format!("{}: {e}", p.display())))?;
-            v.push(Scenario::from_json(&text, &p.display().to_string())?);
+            v.extend(Scenario::list_from_json(&text, &p.display().to_string())?);
         }
         v
     };
+    scenario::check_unique_ids(&list)?;
     if let Some(only) = &args.only {
         for id in only {
             if !list.iter().any(|s| &s.id == id) {
-                return Err(Error::new(format!("--only: no scenario {id}")));
+                let ids: Vec<&str> = list.iter().map(|s| s.id.as_str()).collect();
+                return Err(Error::new(format!(
+                    "--only: no scenario {id:?} (the scenarios are {})",
+                    ids.join(", ")
+                )));
             }
         }
         list.retain(|s| only.contains(&s.id));
     }
+    if let Some(h) = args.step {
+        for s in &mut list {
+            s.communication_step = h;
+            s.validate()?;
+        }
+    }
     Ok(list)
 }
 
-fn study(args: &Args) -> Result<(), Error> {
+/// The warning for a controller without a `case` parameter, naming the cases it cannot apply.
+fn case_warning(plan: &Plan, list: &[Scenario]) -> Result<Option<String>, Error> {
+    if study::case_reaches_controller(plan)? {
+        return Ok(None);
+    }
+    let mut cases: Vec<i32> = list.iter().map(|s| s.case).collect();
+    cases.sort_unstable();
+    cases.dedup();
+    let cases: Vec<String> = cases.iter().map(i32::to_string).collect();
+    let c = plan.component("controller")?;
+    Ok(Some(format!(
+        "warning: the controller {} has no parameter `case`: case {} cannot be applied; it runs its own control law in every scenario (summary.json: \"case_applied\": false)",
+        plan.fmus[c].path.display(),
+        cases.join(", ")
+    )))
+}
+
+/// Progress of a study on stderr: a bar when stderr is a terminal, nothing otherwise; the line
+/// of each finished scenario in both cases.
+struct Progress(Option<indicatif::ProgressBar>);
+
+impl Progress {
+    fn new(scenarios: usize) -> Progress {
+        if !std::io::stderr().is_terminal() {
+            return Progress(None);
+        }
+        let bar = indicatif::ProgressBar::new(scenarios as u64);
+        if let Ok(style) = indicatif::ProgressStyle::with_template(
+            "{elapsed:>4} [{bar:30}] {pos}/{len} scenarios {msg}",
+        ) {
+            bar.set_style(style.progress_chars("=> "));
+        }
+        bar.enable_steady_tick(std::time::Duration::from_millis(200));
+        Progress(Some(bar))
+    }
+
+    fn finished(&self, line: &str) {
+        match &self.0 {
+            Some(bar) => {
+                bar.println(line);
+                bar.inc(1);
+            }
+            None => note(line),
+        }
+    }
+
+    fn done(&self) {
+        if let Some(bar) = &self.0 {
+            bar.finish_and_clear();
+        }
+    }
+}
+
+/// A line on stderr; a closed stderr is no reason to fail.
+fn note(line: &str) {
+    let _ = writeln!(std::io::stderr(), "{line}");
+}
+
+/// Text on stdout. A closed stdout (the reader stopped, as `head` does) ends the program
+/// quietly with status 0; another write error is an error.
+fn say(text: &str) -> Result<(), Error> {
+    let mut out = std::io::stdout().lock();
+    match writeln!(out, "{text}").and_then(|_| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        Err(e) => Err(Error::new(format!("stdout: {e}"))),
+    }
+}
+
+fn write_file(path: &Path, contents: &str) -> Result<(), Error> {
+    std::fs::write(path, contents).map_err(|e| Error::new(format!("{}: {e}", path.display())))
+}
+
+fn study(args: &StudyArgs) -> Result<(), Error> {
     let list = scenarios(args)?;
-    let (_system, plan) = load(args)?;
-    std::fs::create_dir_all(&args.out)?;
+    let (_system, plan) = load(&args.system)?;
+    let estimate = estimated_csv_bytes(&list, plan.columns().len());
+    if estimate > OUTPUT_LIMIT && !args.force {
+        return Err(Error::new(format!(
+            "the CSV files of these {} scenarios would take about {:.1} GB, above the limit of {:.0} GB (a smaller --step or shorter scenarios write more rows): give --force to run anyway",
+            list.len(),
+            estimate / 1e9,
+            OUTPUT_LIMIT / 1e9
+        )));
+    }
+    if let Some(w) = case_warning(&plan, &list)? {
+        note(&format!("crashsim: {w}"));
+    }
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| Error::new(format!("--out {}: {e}", args.out.display())))?;
     let out: &Path = &args.out;
+    let jobs = args.jobs.map_or_else(
+        || std::thread::available_parallelism().map_or(1, |n| n.get()),
+        |n| n as usize,
+    );
+    let progress = Progress::new(list.len());
     let next = std::sync::atomic::AtomicUsize::new(0);
     let results: std::sync::Mutex<Vec<Option<Result<Outcome, Error>>>> =
         std::sync::Mutex::new((0..list.len()).map(|_| None).collect());
     std::thread::scope(|s| {
-        for _ in 0..args.jobs.min(list.len()).max(1) {
+        for _ in 0..jobs.min(list.len()).max(1) {
             s.spawn(|| loop {
                 let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
                 let Some(sc) = list.get(i) else { break };
                 let t0 = std::time::Instant::now();
-                let r = study::run_scenario(&plan, sc, Some(&out.join(format!("{}.csv", sc.id))), args.step);
+                let r = study::run_scenario(&plan, sc, Some(&out.join(format!("{}.csv", sc.id))), None);
                 if let Ok(o) = &r {
-                    eprintln!(
+                    progress.finished(&format!(
                         "{}: v0 = {:.6} m/s, impact {:.6} m/s, max crush {:.4} m, residual {:.1e} ({:.1} s)",
                         sc.id,
                         o.resolved.v0,
@@ -136,57 +267,58 @@ fn study(args: &Args) -> Result<(), Error> {
                         o.peaks[0].1.value,
                         o.energy_residual,
                         t0.elapsed().as_secs_f64()
-                    );
+                    ));
                 }
                 results.lock().expect("results")[i] = Some(r);
             });
         }
     });
+    progress.done();
     let mut outcomes = Vec::new();
     for r in results.into_inner().expect("results").into_iter().flatten() {
         outcomes.push(r?);
     }
     for o in &outcomes {
-        std::fs::write(
-            out.join(format!("{}.ssv", o.scenario.id)),
-            study::resolved_ssv(o),
+        write_file(
+            &out.join(format!("{}.ssv", o.scenario.id)),
+            &study::resolved_ssv(o),
         )?;
     }
     let json = serde_json::to_string_pretty(&study::summary_json(&outcomes)).expect("json");
-    std::fs::write(out.join("summary.json"), json + "\n")?;
-    std::fs::write(out.join("summary.md"), study::summary_markdown(&outcomes))?;
-    println!("{}", study::summary_markdown(&outcomes));
-    println!(
+    write_file(&out.join("summary.json"), &(json + "\n"))?;
+    write_file(&out.join("summary.md"), &study::summary_markdown(&outcomes))?;
+    say(&study::summary_markdown(&outcomes))?;
+    say(&format!(
         "wrote {}/summary.json, summary.md and one CSV per scenario",
         out.display()
-    );
-    Ok(())
+    ))
+}
+
+fn check(args: &SystemArgs) -> Result<(), Error> {
+    let (system, plan) = load(args)?;
+    plan.instantiate_each()?;
+    if let Some(w) = case_warning(&plan, &scenario::paper())? {
+        note(&format!("crashsim: {w}"));
+    }
+    say(&format!(
+        "{}: {} components ({}), {} connections: all fit",
+        args.ssp.display(),
+        plan.names.len(),
+        plan.names.join(", "),
+        system.connections.len()
+    ))
 }
 
 fn main() {
     crashsim::logging::init();
-    let result = parse().and_then(|args| match args.command.as_str() {
-        "study" => study(&args),
-        "check" => load(&args).map(|(s, p)| {
-            println!(
-                "{}: {} components ({}), {} connections: all fit",
-                args.ssp.display(),
-                p.names.len(),
-                p.names.join(", "),
-                s.connections.len()
-            )
-        }),
-        "scenarios" => {
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&scenario::paper()).expect("json")
-            );
-            Ok(())
-        }
-        other => Err(Error::new(format!("unknown command {other}\n{USAGE}"))),
-    });
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Study(args) => study(args),
+        Command::Check(args) => check(args),
+        Command::Scenarios => say(&serde_json::to_string_pretty(&scenario::paper()).expect("json")),
+    };
     if let Err(e) = result {
-        eprintln!("crashsim: {e}");
+        note(&format!("crashsim: {e}"));
         std::process::exit(1);
     }
 }

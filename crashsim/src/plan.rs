@@ -121,6 +121,26 @@ impl Plan {
             .ok_or_else(|| Error::new(format!("component {component} has no output {output}")))
     }
 
+    /// Instantiates every FMU once and frees it: the binary accepts the modelDescription's GUID
+    /// and instantiates (what `crashsim check` asks beyond [`Plan::new`]). Every failure is
+    /// listed.
+    pub fn instantiate_each(&self) -> Result<(), Error> {
+        let mut problems = Vec::new();
+        for (fmu, name) in self.fmus.iter().zip(&self.names) {
+            if let Err(e) = crate::fmu::Instance::new(fmu, name, false) {
+                problems.push(format!("component {name}: {e}"));
+            }
+        }
+        if problems.is_empty() {
+            Ok(())
+        } else {
+            Err(Error::new(format!(
+                "the FMUs do not instantiate:\n  {}",
+                problems.join("\n  ")
+            )))
+        }
+    }
+
     /// The component index and the variable an override sets, checked like a binding.
     pub fn target(&self, o: &Override) -> Result<(usize, &VarInfo), Error> {
         let i = self.component(&o.component)?;
@@ -165,7 +185,8 @@ fn check_connectors(system: &System, fmus: &[Fmu], problems: &mut Vec<String>) {
                     || (k.end_element == c.name && k.end_connector == name)
             })
         };
-        for (name, kind) in &c.connectors {
+        for k in &c.connectors {
+            let (name, kind) = (&k.name, &k.kind);
             if c.replaced && !used(name) {
                 continue;
             }
@@ -179,7 +200,22 @@ fn check_connectors(system: &System, fmus: &[Fmu], problems: &mut Vec<String>) {
                     "component {}: connector {name} is declared {kind} but the FMU's variable is {}",
                     c.name, v.causality
                 )),
-                _ => {}
+                Some(v) => {
+                    if let Some(ty) = k.ty.as_deref().filter(|t| *t != v.ty.name()) {
+                        problems.push(format!(
+                            "component {}: connector {name} is declared {ty} but the FMU's variable is {}",
+                            c.name,
+                            v.ty.name()
+                        ));
+                    } else if k.ty.as_deref() == Some("Real") && k.unit != v.unit {
+                        problems.push(format!(
+                            "component {}: connector {name} is declared with unit {} but the FMU's variable has unit {}",
+                            c.name,
+                            unit_text(&k.unit),
+                            unit_text(&v.unit)
+                        ));
+                    }
+                }
             }
         }
     }
@@ -337,6 +373,28 @@ fn check_parameter(fmu: &Fmu, name: &str, value: &Value) -> Result<(), Error> {
         return Err(Error::new(format!(
             "{name} is {} but the value is {value:?}",
             v.ty.name()
+        )));
+    }
+    let x = match value {
+        Value::Real(x) => *x,
+        Value::Integer(i) => f64::from(*i),
+        Value::Boolean(_) => return Ok(()),
+    };
+    let (lo, hi) = (
+        v.min.unwrap_or(f64::NEG_INFINITY),
+        v.max.unwrap_or(f64::INFINITY),
+    );
+    if !(x.is_finite() && x >= lo && x <= hi) {
+        let shown = match value {
+            Value::Integer(i) => i.to_string(),
+            _ => x.to_string(),
+        };
+        return Err(Error::new(format!(
+            "{name} = {shown} is outside its allowed range [{lo}, {hi}]{}",
+            v.unit
+                .as_deref()
+                .map(|u| format!(" {u}"))
+                .unwrap_or_default()
         )));
     }
     Ok(())

@@ -43,6 +43,25 @@ fn default_step() -> f64 {
     1e-3
 }
 
+/// The allowed range of a communication step (a scenario's `communication_step`, `--step`), s.
+pub const STEP_RANGE: (f64, f64) = (1e-6, 0.1);
+
+/// Parameters the study sets itself in every run, and the scenario fields that decide them:
+/// `(component, variable, what to use instead)`. A scenario's `parameters` may not set them.
+pub const SET_BY_THE_STUDY: &[(&str, &str, &str)] = &[
+    (
+        "vehicle",
+        "v0",
+        "the study finds v0 from impact_speed and precrash_time: set those fields",
+    ),
+    (
+        "vehicle",
+        "barrier_distance",
+        "the study places the barrier from impact_speed and precrash_time: set those fields",
+    ),
+    ("controller", "case", "set the scenario field case"),
+];
+
 fn check(name: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<(), Error> {
     if !(v.is_finite() && v >= lo && v <= hi) {
         return Err(Error::new(format!(
@@ -67,6 +86,12 @@ impl Scenario {
                 self.id
             ))));
         }
+        if let Some(c) = self.title.chars().find(|c| c.is_control()) {
+            return Err(ctx(Error::new(format!(
+                "title = {:?} holds the control character {c:?}: a title is one line of text",
+                self.title
+            ))));
+        }
         if !(1..=5).contains(&self.case) {
             return Err(ctx(Error::new(format!(
                 "case = {} is outside its allowed range [1, 5]",
@@ -79,13 +104,21 @@ impl Scenario {
         check(
             "communication_step",
             self.communication_step,
-            1e-6,
-            0.1,
+            STEP_RANGE.0,
+            STEP_RANGE.1,
             "s",
         )
         .map_err(ctx)?;
         for (comp, params) in &self.parameters {
             for (name, v) in params {
+                if let Some((_, _, instead)) = SET_BY_THE_STUDY
+                    .iter()
+                    .find(|(c, n, _)| c == comp && n == name)
+                {
+                    return Err(ctx(Error::new(format!(
+                        "parameters.{comp}.{name} is set by the study in every run and cannot be overridden: {instead}"
+                    ))));
+                }
                 if !(v.is_number() || v.is_boolean()) {
                     return Err(ctx(Error::new(format!(
                         "parameters.{comp}.{name} = {v} must be a number or a Boolean"
@@ -100,8 +133,28 @@ impl Scenario {
     pub fn from_json(text: &str, what: &str) -> Result<Scenario, Error> {
         let s: Scenario =
             serde_json::from_str(text).map_err(|e| Error::new(format!("{what}: {e}")))?;
-        s.validate()?;
+        s.validate()
+            .map_err(|e| Error::new(format!("{what}: {e}")))?;
         Ok(s)
+    }
+
+    /// Reads what `crashsim scenarios` prints: a JSON list of scenarios, or one scenario object.
+    /// `what` names the source (a file) in messages.
+    pub fn list_from_json(text: &str, what: &str) -> Result<Vec<Scenario>, Error> {
+        if text.trim_start().starts_with('[') {
+            let list: Vec<Scenario> =
+                serde_json::from_str(text).map_err(|e| Error::new(format!("{what}: {e}")))?;
+            if list.is_empty() {
+                return Err(Error::new(format!("{what}: the list holds no scenario")));
+            }
+            for s in &list {
+                s.validate()
+                    .map_err(|e| Error::new(format!("{what}: {e}")))?;
+            }
+            Ok(list)
+        } else {
+            Ok(vec![Self::from_json(text, what)?])
+        }
     }
 
     /// The parameter overrides as master values, typed by the FMU variable's type later.
@@ -119,6 +172,28 @@ impl Scenario {
     pub fn stop_time(&self) -> f64 {
         self.precrash_time + self.after_impact
     }
+}
+
+/// Refuses two scenarios with the same id (they would write the same files), or with ids that
+/// differ only in case (the same files on a case-insensitive file system).
+pub fn check_unique_ids(list: &[Scenario]) -> Result<(), Error> {
+    let mut seen: BTreeMap<String, &str> = BTreeMap::new();
+    for s in list {
+        if let Some(prev) = seen.insert(s.id.to_ascii_lowercase(), &s.id) {
+            return Err(Error::new(if prev == s.id {
+                format!(
+                    "two scenarios have the id {:?}: each scenario writes <id>.csv and <id>.ssv, so ids must be unique",
+                    s.id
+                )
+            } else {
+                format!(
+                    "the scenario ids {prev:?} and {:?} differ only in case: they would write the same files on a case-insensitive file system",
+                    s.id
+                )
+            }));
+        }
+    }
+    Ok(())
 }
 
 /// A JSON parameter value as the type of the FMU variable it goes to.

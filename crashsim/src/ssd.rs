@@ -1,5 +1,9 @@
 //! Reading an SSP 1.0 system: the `.ssp` archive (or a folder laid out like one), its
 //! `SystemStructure.ssd`, and the parameter sets (`.ssv`) its ParameterBindings name.
+//!
+//! An `.ssp` is extracted into a temporary folder within [`Limits`] (by default 1 GiB per entry,
+//! 2 GiB in all, 10 000 entries), counted on the bytes actually
+//! decompressed (a zip entry's declared size is not trusted), and no entry may leave the folder.
 
 use crate::Error;
 use std::collections::HashMap;
@@ -13,14 +17,50 @@ pub enum Value {
     Boolean(bool),
 }
 
+/// Bounds on the extraction of an `.ssp` archive (the bytes are counted as they are
+/// decompressed).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Limits {
+    /// Largest decompressed size of one entry, bytes.
+    pub entry_bytes: u64,
+    /// Largest decompressed size of all entries together, bytes.
+    pub total_bytes: u64,
+    /// Largest number of entries.
+    pub entries: usize,
+}
+
+impl Default for Limits {
+    /// 1 GiB per entry, 2 GiB in all, 10 000 entries (the study's `.ssp` holds 7 entries,
+    /// 3 MB).
+    fn default() -> Self {
+        Limits {
+            entry_bytes: 1 << 30,
+            total_bytes: 2 << 30,
+            entries: 10_000,
+        }
+    }
+}
+
+/// A connector of a component as the SSD declares it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Connector {
+    pub name: String,
+    /// `input`, `output`, `parameter`, ...
+    pub kind: String,
+    /// The type element (`Real`, `Integer`, `Boolean`, `String`, `Enumeration`), if given.
+    pub ty: Option<String>,
+    /// The unit of a Real connector, if given.
+    pub unit: Option<String>,
+}
+
 /// A component of the system.
 #[derive(Clone, Debug)]
 pub struct Component {
     pub name: String,
     /// The FMU file, resolved on disk.
     pub fmu: PathBuf,
-    /// Connector name → kind (`input`, `output`, `parameter`, ...).
-    pub connectors: Vec<(String, String)>,
+    /// The connectors, in SSD order.
+    pub connectors: Vec<Connector>,
     /// Parameter values bound in the SSD, in binding order.
     pub parameters: Vec<(String, Value)>,
     /// The FMU was replaced by the user ([`System::replace_fmu`]): the SSD's connectors and
@@ -50,6 +90,7 @@ pub struct System {
 
 const SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
 const SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+const SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
 
 fn attr<'a>(n: &roxmltree::Node<'a, '_>, name: &str, what: &str) -> Result<&'a str, Error> {
     n.attribute(name).ok_or_else(|| {
@@ -79,7 +120,15 @@ fn parameter_set(node: roxmltree::Node, what: &str) -> Result<Vec<(String, Value
             ))
         };
         let value = match typed.tag_name().name() {
-            "Real" => Value::Real(raw.parse().map_err(|_| bad("Real"))?),
+            "Real" => {
+                let x: f64 = raw.parse().map_err(|_| bad("Real"))?;
+                if !x.is_finite() {
+                    return Err(Error::new(format!(
+                        "{what}: parameter {name} = {raw}: a parameter value must be a finite number"
+                    )));
+                }
+                Value::Real(x)
+            }
             "Integer" => Value::Integer(raw.parse().map_err(|_| bad("Integer"))?),
             "Boolean" => Value::Boolean(match raw {
                 "true" | "1" => true,
@@ -97,9 +146,72 @@ fn parameter_set(node: roxmltree::Node, what: &str) -> Result<Vec<(String, Value
     Ok(out)
 }
 
+/// Extracts every entry of `zip` into `dir` within the bounds of this module: each entry's
+/// path must stay inside `dir`, and the bytes written are counted as they are decompressed.
+fn extract_bounded<R: std::io::Read + std::io::Seek>(
+    zip: &mut zip::ZipArchive<R>,
+    dir: &Path,
+    limits: &Limits,
+) -> Result<(), String> {
+    use std::io::Read;
+    let Limits {
+        entry_bytes,
+        total_bytes,
+        entries,
+    } = *limits;
+    if zip.len() > entries {
+        return Err(format!(
+            "{} entries, more than the {entries} an SSP may have",
+            zip.len()
+        ));
+    }
+    let mut total: u64 = 0;
+    for i in 0..zip.len() {
+        let mut entry = zip.by_index(i).map_err(|e| e.to_string())?;
+        let name = entry.name().to_string();
+        let rel = entry
+            .enclosed_name()
+            .ok_or_else(|| format!("entry {name:?} points outside the archive's folder"))?;
+        let out = dir.join(rel);
+        if entry.is_dir() {
+            std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+            continue;
+        }
+        if entry.is_symlink() {
+            return Err(format!("entry {name:?} is a symbolic link"));
+        }
+        if let Some(parent) = out.parent() {
+            std::fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
+        }
+        let mut f = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+        let room = entry_bytes.min(total_bytes - total);
+        let n = std::io::copy(&mut (&mut entry).take(room + 1), &mut f)
+            .map_err(|e| format!("entry {name:?}: {e}"))?;
+        if n > room {
+            return Err(if n > entry_bytes {
+                format!(
+                    "entry {name:?} decompresses to more than {entry_bytes} bytes, the limit of one entry"
+                )
+            } else {
+                format!(
+                    "the entries decompress to more than {total_bytes} bytes, the limit of an SSP (at entry {name:?})"
+                )
+            });
+        }
+        total += n;
+    }
+    Ok(())
+}
+
 impl System {
-    /// Reads a `.ssp` archive or a folder holding `SystemStructure.ssd`.
+    /// Reads a `.ssp` archive (extracted within the default [`Limits`]) or a folder holding
+    /// `SystemStructure.ssd`.
     pub fn read(path: &Path) -> Result<System, Error> {
+        Self::read_with_limits(path, &Limits::default())
+    }
+
+    /// [`System::read`], an archive extracted within `limits`.
+    pub fn read_with_limits(path: &Path, limits: &Limits) -> Result<System, Error> {
         if path.is_dir() {
             return Self::read_dir(path, None);
         }
@@ -107,8 +219,10 @@ impl System {
             .map_err(|e| Error::new(format!("SSP {}: {e}", path.display())))?;
         let mut zip = zip::ZipArchive::new(file)
             .map_err(|e| Error::new(format!("SSP {}: not a zip archive ({e})", path.display())))?;
-        let dir = tempfile::tempdir()?;
-        zip.extract(dir.path())
+        let dir = tempfile::tempdir().map_err(|e| {
+            Error::new(format!("SSP {}: no temporary folder ({e})", path.display()))
+        })?;
+        extract_bounded(&mut zip, dir.path(), limits)
             .map_err(|e| Error::new(format!("SSP {}: cannot extract ({e})", path.display())))?;
         let root = dir.path().to_path_buf();
         Self::read_dir(&root, Some(dir))
@@ -144,10 +258,15 @@ impl System {
                 .descendants()
                 .filter(|n| n.has_tag_name((SSD, "Connector")))
             {
-                connectors.push((
-                    attr(&k, "name", &what)?.to_string(),
-                    attr(&k, "kind", &what)?.to_string(),
-                ));
+                let ty = k
+                    .children()
+                    .find(|n| n.is_element() && n.tag_name().namespace() == Some(SSC));
+                connectors.push(Connector {
+                    name: attr(&k, "name", &what)?.to_string(),
+                    kind: attr(&k, "kind", &what)?.to_string(),
+                    ty: ty.map(|t| t.tag_name().name().to_string()),
+                    unit: ty.and_then(|t| t.attribute("unit")).map(str::to_string),
+                });
             }
             let mut parameters = Vec::new();
             for b in c

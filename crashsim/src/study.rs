@@ -42,8 +42,7 @@ pub fn overrides(
     ];
     // The case goes to a controller that has a `case` parameter (ours does; a third-party
     // controller may implement one law only).
-    let ctrl = plan.component("controller")?;
-    if plan.fmus[ctrl].var("case").is_some() {
+    if case_reaches_controller(plan)? {
         o.push(Override::new(
             "controller",
             "case",
@@ -67,6 +66,23 @@ pub fn overrides(
         });
     }
     Ok(o)
+}
+
+/// Whether the study's `case` reaches the controller: its FMU has a parameter `case`. A
+/// third-party controller may implement one control law only; it then runs every case with
+/// that law (the summary records `case_applied: false`).
+pub fn case_reaches_controller(plan: &Plan) -> Result<bool, Error> {
+    let ctrl = plan.component("controller")?;
+    Ok(plan.fmus[ctrl].var("case").is_some())
+}
+
+/// The largest initial speed the vehicle FMU accepts (its `v0`'s `max`), m/s.
+fn v0_max(plan: &Plan) -> Result<f64, Error> {
+    let i = plan.component("vehicle")?;
+    Ok(plan.fmus[i]
+        .var("v0")
+        .and_then(|v| v.max)
+        .unwrap_or(f64::INFINITY))
 }
 
 /// A way of running the system: overrides, settings and a sink, as [`cosim::run`] takes them
@@ -111,17 +127,27 @@ pub fn resolve(plan: &Plan, scenario: &Scenario) -> Result<Resolved, Error> {
 
 /// [`resolve`] with the runs made by `run`.
 pub fn resolve_with(plan: &Plan, scenario: &Scenario, run: &mut Runner) -> Result<Resolved, Error> {
-    search_initial_speed(scenario, |v0| precrash(plan, scenario, v0, run))
+    search_initial_speed(scenario, v0_max(plan)?, |v0| {
+        precrash(plan, scenario, v0, run)
+    })
 }
 
 /// The initial-speed search of the study (Illinois regula falsi on a bracket), over any way of
 /// running the pre-crash phase: `precrash(v0)` gives the speed and the rail-tip travel at the
-/// end of the phase.
+/// end of the phase. The search stays at or below `v0_max` (the largest initial speed the
+/// vehicle accepts); a scenario that needs more is refused in its own terms.
 pub fn search_initial_speed(
     scenario: &Scenario,
+    v0_max: f64,
     mut precrash: impl FnMut(f64) -> Result<(f64, f64), Error>,
 ) -> Result<Resolved, Error> {
     let target = scenario.impact_speed;
+    if target > v0_max {
+        return Err(Error::new(format!(
+            "scenario {}: impact_speed = {target} m/s is above {v0_max} m/s, the largest initial speed the vehicle FMU accepts (its v0's max)",
+            scenario.id
+        )));
+    }
     if scenario.precrash_time == 0.0 {
         return Ok(Resolved {
             v0: target,
@@ -146,7 +172,20 @@ pub fn search_initial_speed(
         });
     }
     let mut b = target + 1.5 * 9.81 * scenario.precrash_time;
+    let clipped = b > v0_max;
+    if clipped {
+        b = v0_max;
+    }
     let (mut fb, mut tip_b) = f(b)?;
+    if clipped && fa <= 0.0 && fb < 0.0 {
+        return Err(Error::new(format!(
+            "scenario {}: impact_speed = {target} m/s after precrash_time = {} s of case {} needs an initial speed above {v0_max} m/s, the largest the vehicle FMU accepts (from {v0_max} m/s the car meets the barrier at {} m/s): lower impact_speed or precrash_time",
+            scenario.id,
+            scenario.precrash_time,
+            scenario.case,
+            fb + target
+        )));
+    }
     if !(fa <= 0.0 && fb >= 0.0) {
         return Err(Error::new(format!(
             "scenario {}: no initial speed in [{a}, {b}] m/s gives {target} m/s after {} s (speeds {} and {})",
@@ -284,6 +323,8 @@ pub struct Outcome {
     pub energy_residual: f64,
     /// Lowest vehicle speed after the impact (negative: the car rebounds), m/s.
     pub rebound_speed: f64,
+    /// The scenario's case reached the controller ([`case_reaches_controller`]).
+    pub case_applied: bool,
 }
 
 /// Follows a run of a scenario and keeps the summary's quantities: the peaks after the impact,
@@ -296,6 +337,7 @@ pub struct Tracker {
     peaks: Vec<Peak>,
     residual: f64,
     rebound: f64,
+    case_applied: bool,
 }
 
 impl Tracker {
@@ -319,6 +361,7 @@ impl Tracker {
             peaks,
             residual: 0.0,
             rebound: f64::INFINITY,
+            case_applied: case_reaches_controller(plan)?,
         })
     }
 
@@ -346,6 +389,7 @@ impl Tracker {
             peaks: PEAKS.iter().map(|p| p.key).zip(self.peaks).collect(),
             energy_residual: self.residual,
             rebound_speed: self.rebound,
+            case_applied: self.case_applied,
             scenario,
         }
     }
@@ -416,6 +460,7 @@ pub fn run_scenario_with(
 struct CsvWriter {
     w: std::io::BufWriter<std::fs::File>,
     line: String,
+    path: std::path::PathBuf,
 }
 
 impl CsvWriter {
@@ -423,10 +468,12 @@ impl CsvWriter {
         let f =
             std::fs::File::create(p).map_err(|e| Error::new(format!("{}: {e}", p.display())))?;
         let mut w = std::io::BufWriter::new(f);
-        writeln!(w, "time,{}", plan.columns().join(","))?;
+        writeln!(w, "time,{}", plan.columns().join(","))
+            .map_err(|e| Error::new(format!("{}: {e}", p.display())))?;
         Ok(CsvWriter {
             w,
             line: String::new(),
+            path: p.to_path_buf(),
         })
     }
 
@@ -438,13 +485,15 @@ impl CsvWriter {
             let _ = write!(self.line, ",{v:?}");
         }
         self.line.push('\n');
-        self.w.write_all(self.line.as_bytes())?;
-        Ok(())
+        self.w
+            .write_all(self.line.as_bytes())
+            .map_err(|e| Error::new(format!("{}: {e}", self.path.display())))
     }
 
     fn finish(mut self) -> Result<(), Error> {
-        self.w.flush()?;
-        Ok(())
+        self.w
+            .flush()
+            .map_err(|e| Error::new(format!("{}: {e}", self.path.display())))
     }
 }
 
@@ -456,6 +505,7 @@ pub fn summary_json(outcomes: &[Outcome]) -> serde_json::Value {
         let mut s = serde_json::Map::new();
         s.insert("title".into(), json!(o.scenario.title));
         s.insert("case".into(), json!(o.scenario.case));
+        s.insert("case_applied".into(), json!(o.case_applied));
         for (k, p) in &o.peaks {
             s.insert((*k).into(), json!({"value": p.value, "time": p.time}));
         }
@@ -488,7 +538,9 @@ pub fn summary_markdown(outcomes: &[Outcome]) -> String {
     for o in outcomes {
         let mut row = format!(
             "| {} | {:.4} | {:.4} |",
-            o.scenario.title, o.resolved.v0, o.resolved.impact_speed
+            markdown_cell(&o.scenario.title),
+            o.resolved.v0,
+            o.resolved.impact_speed
         );
         for (_, p) in &o.peaks {
             row.push_str(&format!(" {:.4} @ {:.3} s |", p.value, p.time));
@@ -497,7 +549,23 @@ pub fn summary_markdown(outcomes: &[Outcome]) -> String {
         s.push_str(&row);
     }
     s.push_str("\nEach peak is the largest value after the impact, with the time after the impact at which it occurs.\n");
+    let not_applied: Vec<&str> = outcomes
+        .iter()
+        .filter(|o| !o.case_applied)
+        .map(|o| o.scenario.id.as_str())
+        .collect();
+    if !not_applied.is_empty() {
+        s.push_str(&format!(
+            "\nThe controller has no parameter `case`: it ran its own control law in {}, whatever their case says.\n",
+            not_applied.join(", ")
+        ));
+    }
     s
+}
+
+/// Text as one cell of a Markdown table: `|` and `\\` escaped.
+fn markdown_cell(text: &str) -> String {
+    text.replace('\\', "\\\\").replace('|', "\\|")
 }
 
 /// Writes the resolved parameters of a scenario as an SSP parameter set.
