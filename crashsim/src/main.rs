@@ -64,7 +64,7 @@ struct StudyArgs {
     only: Option<Vec<String>>,
     /// Communication step for every scenario, s (the range of a scenario's
     /// communication_step: 1e-6 to 0.1).
-    #[arg(long, value_name = "H", value_parser = parse_step)]
+    #[arg(long, value_name = "H", value_parser = parse_step, allow_hyphen_values = true)]
     step: Option<f64>,
     /// Scenarios run in parallel (default: the number of cores).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=1024))]

@@ -1,5 +1,6 @@
 //! The master refuses bad systems, overrides and settings before any step, with a message that
 //! names the problem.
+//! Also: an output that is not a number, and the bounds of the `.ssp` extraction.
 //! Uses the packaged `dist/crash.ssp` (run `./build.sh` first).
 
 use crashsim::cosim::{self, Override, Plan, Settings};
@@ -272,4 +273,194 @@ fn communication_step_that_is_not_positive() {
         let e = run_error(&[], h);
         assert_names(&e, &["communication step", "must be > 0"]);
     }
+}
+
+/// The vehicle's FMU instance, except that its output `v` reads NaN from `t_nan` on (a model
+/// that diverged).
+struct NanFrom<'a> {
+    inner: crashsim::fmu::Instance<'a>,
+    vr: u32,
+    t: f64,
+    t_nan: f64,
+}
+
+impl crashsim::unit::Unit for NanFrom<'_> {
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), crashsim::Error> {
+        self.inner.setup_experiment(start, stop)
+    }
+    fn enter_initialization_mode(&mut self) -> Result<(), crashsim::Error> {
+        self.inner.enter_initialization_mode()
+    }
+    fn exit_initialization_mode(&mut self) -> Result<(), crashsim::Error> {
+        self.inner.exit_initialization_mode()
+    }
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), crashsim::Error> {
+        self.inner.set_real(vrs, values)
+    }
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), crashsim::Error> {
+        self.inner.set_integer(vrs, values)
+    }
+    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), crashsim::Error> {
+        self.inner.set_boolean(vrs, values)
+    }
+    fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), crashsim::Error> {
+        self.inner.set_real_input_derivatives(vrs, orders, values)
+    }
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), crashsim::Error> {
+        self.inner.get_real(vrs, values)?;
+        if self.t >= self.t_nan {
+            for (vr, v) in vrs.iter().zip(values.iter_mut()) {
+                if *vr == self.vr {
+                    *v = f64::NAN;
+                }
+            }
+        }
+        Ok(())
+    }
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), crashsim::Error> {
+        self.inner.get_integer(vrs, values)
+    }
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), crashsim::Error> {
+        self.inner.get_boolean(vrs, values)
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), crashsim::Error> {
+        self.inner.do_step(t, h)?;
+        self.t = t + h;
+        Ok(())
+    }
+    fn terminate(&mut self) -> Result<(), crashsim::Error> {
+        self.inner.terminate()
+    }
+}
+
+#[test]
+fn an_output_that_is_not_a_number_names_the_component_the_variable_and_the_time() {
+    let plan = Plan::new(&System::read(&dist_ssp()).unwrap()).unwrap();
+    let vehicle = plan.component("vehicle").unwrap();
+    let vr = plan.fmus[vehicle].var("v").unwrap().vr;
+    let settings = Settings {
+        start: 0.0,
+        stop: 0.01,
+        step: 1e-3,
+        input_derivatives: true,
+    };
+    let mut rows = Vec::new();
+    let e = cosim::run_units(
+        &plan,
+        &vec![],
+        settings,
+        &mut |t, _| {
+            rows.push(t);
+            Ok(())
+        },
+        &mut |i| {
+            let inner = crashsim::fmu::Instance::new(&plan.fmus[i], &plan.names[i], false)?;
+            Ok(if i == vehicle {
+                Box::new(NanFrom {
+                    inner,
+                    vr,
+                    t: 0.0,
+                    t_nan: 0.005,
+                })
+            } else {
+                Box::new(inner)
+            })
+        },
+    )
+    .expect_err("a NaN output was accepted")
+    .0;
+    assert_names(
+        &e,
+        &[
+            "at t = 0.005: vehicle: output v = NaN is not a finite number",
+            "(it feeds controller.v, occupant.v)",
+        ],
+    );
+    // The rows before are streamed; the NaN row is not.
+    assert_eq!(rows.len(), 5, "{rows:?}");
+}
+
+/// An `.ssp` in `dir` holding the packaged system's SSD and parameter sets (not its FMUs) and
+/// `entries` (name, bytes of zeros).
+fn ssp_with(dir: &Path, entries: &[(&str, usize)]) -> PathBuf {
+    let p = dir.join("big.ssp");
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());
+    let opts = zip::write::SimpleFileOptions::default();
+    let sys = unpacked();
+    for name in [
+        "SystemStructure.ssd",
+        "resources/controller.ssv",
+        "resources/vehicle.ssv",
+        "resources/occupant.ssv",
+    ] {
+        z.start_file(name, opts).unwrap();
+        z.write_all(&std::fs::read(sys.path().join(name)).unwrap())
+            .unwrap();
+    }
+    for (name, n) in entries {
+        z.start_file(*name, opts).unwrap();
+        z.write_all(&vec![0u8; *n]).unwrap();
+    }
+    z.finish().unwrap();
+    p
+}
+
+#[test]
+fn ssp_extraction_is_bounded_per_entry_and_in_total() {
+    use crashsim::ssd::Limits;
+    let d = tempfile::tempdir().unwrap();
+    let limits = Limits {
+        entry_bytes: 1 << 20,
+        total_bytes: 3 << 20,
+        entries: 10,
+    };
+    // One entry of 2 MiB (a few kB compressed) against 1 MiB per entry.
+    let p = ssp_with(d.path(), &[("resources/zeros.bin", 2 << 20)]);
+    assert!(std::fs::metadata(&p).unwrap().len() < 100_000);
+    let e = System::read_with_limits(&p, &limits).unwrap_err().0;
+    assert_names(
+        &e,
+        &[
+            "big.ssp",
+            "resources/zeros.bin",
+            "more than 1048576 bytes, the limit of one entry",
+        ],
+    );
+    // Four entries of 1 MiB against 3 MiB in all (with the SSD's bytes, the third is too many).
+    let names = ["a", "b", "c", "d"].map(|n| format!("resources/{n}.bin"));
+    let entries: Vec<(&str, usize)> = names.iter().map(|n| (n.as_str(), 1 << 20)).collect();
+    let p = ssp_with(d.path(), &entries);
+    let e = System::read_with_limits(&p, &limits).unwrap_err().0;
+    assert_names(
+        &e,
+        &[
+            "more than 3145728 bytes, the limit of an SSP",
+            "resources/c.bin",
+        ],
+    );
+    // Eleven entries (four of the system, seven more) against ten.
+    let names: Vec<String> = (0..7).map(|i| format!("resources/{i}.bin")).collect();
+    let entries: Vec<(&str, usize)> = names.iter().map(|n| (n.as_str(), 1)).collect();
+    let p = ssp_with(d.path(), &entries);
+    let e = System::read_with_limits(&p, &limits).unwrap_err().0;
+    assert_names(&e, &["11 entries, more than the 10 an SSP may have"]);
+    // Within the limits, the same archive reads (the SSD's FMUs are missing, which the plan
+    // reports, not the extraction).
+    let p = ssp_with(d.path(), &[("resources/zeros.bin", 1 << 20)]);
+    System::read_with_limits(&p, &limits).unwrap();
+}
+
+#[test]
+fn the_default_limits_hold_the_packaged_system() {
+    let l = crashsim::ssd::Limits::default();
+    assert_eq!(
+        (l.entry_bytes, l.total_bytes, l.entries),
+        (1 << 30, 2 << 30, 10_000)
+    );
+    System::read(&dist_ssp()).unwrap();
 }
