@@ -152,6 +152,19 @@ fn scenarios(args: &StudyArgs) -> Result<Vec<Scenario>, Error> {
     Ok(list)
 }
 
+/// Checks every scenario's parameters against the plan before any run (component, variable,
+/// causality, type and the FMU's range), so that a typo in one scenario is refused before
+/// another starts.
+fn check_parameters(plan: &Plan, list: &[Scenario]) -> Result<(), Error> {
+    for s in list {
+        for o in study::overrides(plan, s, s.impact_speed, 0.0)? {
+            plan.target(&o)
+                .map_err(|e| Error::new(format!("scenario {}: parameters: {e}", s.id)))?;
+        }
+    }
+    Ok(())
+}
+
 /// The warning for a controller without a `case` parameter, naming the cases it cannot apply.
 fn case_warning(plan: &Plan, list: &[Scenario]) -> Result<Option<String>, Error> {
     if study::case_reaches_controller(plan)? {
@@ -228,6 +241,7 @@ fn write_file(path: &Path, contents: &str) -> Result<(), Error> {
 fn study(args: &StudyArgs) -> Result<(), Error> {
     let list = scenarios(args)?;
     let (_system, plan) = load(&args.system)?;
+    check_parameters(&plan, &list)?;
     let estimate = estimated_csv_bytes(&list, plan.columns().len());
     if estimate > OUTPUT_LIMIT && !args.force {
         return Err(Error::new(format!(

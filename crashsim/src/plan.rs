@@ -349,7 +349,18 @@ fn applicable_bindings(c: &Component, fmu: &Fmu) -> Vec<(String, Value)> {
     keep
 }
 
-/// Checks that `name` is a parameter (or input) of `fmu` of the type of `value`.
+/// A number as a message shows it: an integer without a fraction, else the shortest text that
+/// reads back to the same `f64` (`1e-300`, not 300 digits).
+fn number(x: f64) -> String {
+    if x.fract() == 0.0 && x.abs() < 1e15 {
+        format!("{x}")
+    } else {
+        format!("{x:?}")
+    }
+}
+
+/// Checks that `name` is a parameter (or input) of `fmu` of the type of `value`, within the
+/// variable's `min` and `max`.
 fn check_parameter(fmu: &Fmu, name: &str, value: &Value) -> Result<(), Error> {
     let v = fmu.var(name).ok_or_else(|| {
         Error::new(format!(
@@ -385,12 +396,11 @@ fn check_parameter(fmu: &Fmu, name: &str, value: &Value) -> Result<(), Error> {
         v.max.unwrap_or(f64::INFINITY),
     );
     if !(x.is_finite() && x >= lo && x <= hi) {
-        let shown = match value {
-            Value::Integer(i) => i.to_string(),
-            _ => x.to_string(),
-        };
         return Err(Error::new(format!(
-            "{name} = {shown} is outside its allowed range [{lo}, {hi}]{}",
+            "{name} = {} is outside its allowed range [{}, {}]{}",
+            number(x),
+            number(lo),
+            number(hi),
             v.unit
                 .as_deref()
                 .map(|u| format!(" {u}"))

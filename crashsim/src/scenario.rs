@@ -43,6 +43,9 @@ fn default_step() -> f64 {
     1e-3
 }
 
+/// The longest scenario id (it names the files `<id>.csv`, `<id>.ssv`).
+pub const MAX_ID_LEN: usize = 100;
+
 /// The allowed range of a communication step (a scenario's `communication_step`, `--step`), s.
 pub const STEP_RANGE: (f64, f64) = (1e-6, 0.1);
 
@@ -84,6 +87,12 @@ impl Scenario {
             return Err(ctx(Error::new(format!(
                 "id = {:?} must be non-empty letters, digits, _ or -",
                 self.id
+            ))));
+        }
+        if self.id.len() > MAX_ID_LEN {
+            return Err(ctx(Error::new(format!(
+                "id is {} characters long, more than the {MAX_ID_LEN} a file name of the results may take",
+                self.id.len()
             ))));
         }
         if let Some(c) = self.title.chars().find(|c| c.is_control()) {

@@ -440,3 +440,40 @@ fn check_refuses_ssd_connector_types_and_units_that_the_fmu_does_not_have() {
         ],
     );
 }
+
+#[test]
+fn a_scenario_parameter_that_does_not_fit_is_refused_before_any_run() {
+    let d = tempfile::tempdir().unwrap();
+    for (param, parts) in [
+        (
+            r#""vehicle":{"mu_peek":0.8}"#,
+            &["scenario bad: parameters.vehicle.mu_peek: no such variable"][..],
+        ),
+        (
+            r#""vehicle":{"mass":1e-300}"#,
+            &["scenario bad: parameters: component vehicle: mass = 1e-300 is outside its allowed range [1, 100000] kg"],
+        ),
+        (r#""ecu":{"gain":1}"#, &["scenario bad: parameters: no component ecu"]),
+    ] {
+        let s = file(
+            d.path(),
+            "s.json",
+            &format!(
+                "[{}, {}]",
+                short_scenario("good", ""),
+                short_scenario("bad", &format!(r#","parameters":{{{param}}}"#))
+            ),
+        );
+        let o = study(&d.path().join("out"), &["--scenario", s.to_str().unwrap()]);
+        assert_refused(&o, 1, parts);
+        assert!(!d.path().join("out").exists(), "a run started");
+    }
+}
+
+#[test]
+fn an_id_too_long_for_a_file_name_is_refused() {
+    let d = tempfile::tempdir().unwrap();
+    let s = file(d.path(), "s.json", &short_scenario(&"x".repeat(300), ""));
+    let o = study(&d.path().join("out"), &["--scenario", s.to_str().unwrap()]);
+    assert_refused(&o, 1, &["id is 300 characters long, more than the 100"]);
+}
