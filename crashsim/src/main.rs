@@ -69,8 +69,8 @@ struct StudyArgs {
     /// Scenarios run in parallel (default: the number of cores).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=1024))]
     jobs: Option<u64>,
-    /// Run even if the CSV files are estimated above the output limit (1 GB for the whole
-    /// study).
+    /// Run even if the CSV files are estimated above the output limit (2 GB for the whole
+    /// study) or above the free space of OUT's file system.
     #[arg(long)]
     force: bool,
 }
@@ -90,12 +90,13 @@ fn parse_step(text: &str) -> Result<f64, String> {
     Ok(h)
 }
 
-/// Largest estimated size of a study's CSV files without `--force`, bytes (1 GB).
-const OUTPUT_LIMIT: f64 = 1e9;
+/// Largest estimated size of a study's CSV files without `--force`, bytes (2 GB: the paper's
+/// study at `--step 1e-5` writes 1.1 GB and runs, at `--step 1e-6` 11 GB and is refused).
+const OUTPUT_LIMIT: f64 = 2e9;
 
-/// Bytes per value of a results CSV, for the estimate: the mean over the paper's study (the
-/// shortest round-trip text of an `f64`, and its separator).
-const BYTES_PER_VALUE: f64 = 20.0;
+/// Bytes per value of a results CSV, for the estimate: the mean over the paper's study (16.0:
+/// the shortest round-trip text of an `f64`, and its separator).
+const BYTES_PER_VALUE: f64 = 16.0;
 
 /// Estimated size of the CSV files of `list` (every communication point of every full run,
 /// `columns` values per row with the time), bytes.
@@ -105,6 +106,21 @@ fn estimated_csv_bytes(list: &[Scenario], columns: usize) -> f64 {
         .sum::<f64>()
         * (columns + 1) as f64
         * BYTES_PER_VALUE
+}
+
+/// Free bytes (for an unprivileged user) of the file system that holds `path`, or of the
+/// nearest folder above it that exists; `None` if unknown.
+fn free_bytes(path: &Path) -> Option<u64> {
+    use std::os::unix::ffi::OsStrExt;
+    let abs = std::path::absolute(path).ok()?;
+    let dir = abs.ancestors().find(|p| p.is_dir())?;
+    let c = std::ffi::CString::new(dir.as_os_str().as_bytes()).ok()?;
+    let mut st: libc::statvfs = unsafe { std::mem::zeroed() };
+    // SAFETY: `c` is a NUL-terminated path, `st` a statvfs the call fills.
+    if unsafe { libc::statvfs(c.as_ptr(), &mut st) } != 0 {
+        return None;
+    }
+    Some(st.f_bavail as u64 * st.f_frsize as u64)
 }
 
 fn load(args: &SystemArgs) -> Result<(System, Plan), Error> {
@@ -251,6 +267,17 @@ fn study(args: &StudyArgs) -> Result<(), Error> {
             OUTPUT_LIMIT / 1e9
         )));
     }
+    if let Some(free) = free_bytes(&args.out) {
+        if estimate > free as f64 && !args.force {
+            return Err(Error::new(format!(
+                "the CSV files of these {} scenarios would take about {:.2} GB, more than the {:.2} GB free where {} is: give --force to run anyway",
+                list.len(),
+                estimate / 1e9,
+                free as f64 / 1e9,
+                args.out.display()
+            )));
+        }
+    }
     if let Some(w) = case_warning(&plan, &list)? {
         note(&format!("crashsim: {w}"));
     }
@@ -334,5 +361,39 @@ fn main() {
     if let Err(e) = result {
         note(&format!("crashsim: {e}"));
         std::process::exit(1);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn free_bytes_is_that_of_the_nearest_existing_folder() {
+        let d = tempfile::tempdir().unwrap();
+        let here = free_bytes(d.path()).expect("statvfs of a folder");
+        assert!(here > 0);
+        let below = free_bytes(&d.path().join("not/yet/made")).expect("of the folder above");
+        // The same file system: the same order of magnitude (other writers may run).
+        assert!(below / 2 < here && here / 2 < below, "{here} {below}");
+    }
+
+    #[test]
+    fn the_estimate_counts_every_row_and_column() {
+        let list = scenario::paper();
+        // 401 + 5 · 1901 rows of 69 values (the time and 68 outputs) at 16 bytes.
+        let rows = 401.0 + 5.0 * 1901.0;
+        assert_eq!(estimated_csv_bytes(&list, 68), rows * 69.0 * 16.0);
+    }
+
+    #[test]
+    fn step_is_parsed_within_its_range() {
+        assert_eq!(parse_step("1e-3"), Ok(1e-3));
+        assert_eq!(parse_step("0.1"), Ok(0.1));
+        assert_eq!(parse_step("1e-6"), Ok(1e-6));
+        for bad in ["0.2", "1e-7", "0", "-1", "NaN", "inf"] {
+            let e = parse_step(bad).unwrap_err();
+            assert!(e.contains("outside the allowed range"), "{bad}: {e}");
+        }
     }
 }

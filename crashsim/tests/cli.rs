@@ -180,7 +180,7 @@ fn an_output_estimated_above_the_limit_is_refused_without_force() {
     assert_refused(
         &o,
         1,
-        &["would take about", "GB", "limit of 1 GB", "--force"],
+        &["would take about", "GB", "limit of 2 GB", "--force"],
     );
     assert!(!d.path().join("out").exists(), "a refused run made --out");
 }
