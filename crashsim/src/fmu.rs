@@ -129,6 +129,8 @@ impl Fmu {
         if !path.is_file() {
             return Err(Error::new(ctx("no such file")));
         }
+        crate::ssd::check_archive_bounds(path, &crate::ssd::Limits::default())
+            .map_err(|e| Error::new(ctx(&format!("cannot import ({e})"))))?;
         let import: Fmi2Import = fmi::import::from_path(path)
             .map_err(|e| Error::new(ctx(&format!("cannot import ({e})"))))?;
         let md = import.model_description();

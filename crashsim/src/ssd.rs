@@ -203,6 +203,38 @@ fn extract_bounded<R: std::io::Read + std::io::Seek>(
     Ok(())
 }
 
+/// Checks that the zip archive `path` (an FMU) stays within `limits` when decompressed, by
+/// decompressing every entry into nothing: the `fmi` crate's importer extracts FMUs without a
+/// bound, so the master measures them first.
+pub fn check_archive_bounds(path: &Path, limits: &Limits) -> Result<(), String> {
+    use std::io::Read;
+    let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("not a zip archive ({e})"))?;
+    if zip.len() > limits.entries {
+        return Err(format!(
+            "{} entries, more than the {} an archive may have",
+            zip.len(),
+            limits.entries
+        ));
+    }
+    let mut total: u64 = 0;
+    for i in 0..zip.len() {
+        let mut entry = zip.by_index(i).map_err(|e| e.to_string())?;
+        let name = entry.name().to_string();
+        let room = limits.entry_bytes.min(limits.total_bytes - total);
+        let n = std::io::copy(&mut (&mut entry).take(room + 1), &mut std::io::sink())
+            .map_err(|e| format!("entry {name:?}: {e}"))?;
+        if n > room {
+            return Err(format!(
+                "entry {name:?} decompresses to more than {room} bytes (limits: {} bytes an entry, {} in all)",
+                limits.entry_bytes, limits.total_bytes
+            ));
+        }
+        total += n;
+    }
+    Ok(())
+}
+
 impl System {
     /// Reads a `.ssp` archive (extracted within the default [`Limits`]) or a folder holding
     /// `SystemStructure.ssd`.

@@ -464,3 +464,34 @@ fn the_default_limits_hold_the_packaged_system() {
     );
     System::read(&dist_ssp()).unwrap();
 }
+
+#[test]
+fn fmu_archives_are_measured_within_the_same_bounds_before_import() {
+    use crashsim::ssd::{check_archive_bounds, Limits};
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("bomb.fmu");
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());
+    z.start_file(
+        "binaries/linux64/bomb.so",
+        zip::write::SimpleFileOptions::default(),
+    )
+    .unwrap();
+    z.write_all(&vec![0u8; 2 << 20]).unwrap();
+    z.finish().unwrap();
+    let limits = Limits {
+        entry_bytes: 1 << 20,
+        total_bytes: 2 << 20,
+        entries: 10,
+    };
+    let e = check_archive_bounds(&p, &limits).unwrap_err();
+    assert_names(&e, &["binaries/linux64/bomb.so", "more than 1048576 bytes"]);
+    // The packaged FMUs are within the default bounds (Fmu::load measures every FMU so).
+    let sys = unpacked();
+    for f in ["abs", "vehicle", "occupant"] {
+        check_archive_bounds(
+            &sys.path().join(format!("resources/{f}.fmu")),
+            &Limits::default(),
+        )
+        .unwrap();
+    }
+}
