@@ -27,7 +27,10 @@ impl log::Log for FmuLogger {
             LAST_ERROR.with(|e| *e.borrow_mut() = Some(msg.clone()));
         }
         if std::env::var_os("CRASHSIM_QUIET").is_none() {
-            eprintln!("[{}] {msg}", record.level());
+            // Not eprintln!: it panics on a closed stderr, and this runs inside the FMU's
+            // logger callback, where no panic may go.
+            use std::io::Write;
+            let _ = writeln!(std::io::stderr(), "[{}] {msg}", record.level());
         }
     }
 

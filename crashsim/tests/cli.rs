@@ -477,3 +477,25 @@ fn an_id_too_long_for_a_file_name_is_refused() {
     let o = study(&d.path().join("out"), &["--scenario", s.to_str().unwrap()]);
     assert_refused(&o, 1, &["id is 300 characters long, more than the 100"]);
 }
+
+#[test]
+fn a_closed_stderr_is_no_panic_even_in_the_fmu_logger() {
+    let d = unpacked();
+    let fmu = d.path().join("resources/abs.fmu");
+    let tmp = d.path().join("abs-edited.fmu");
+    rewrite_model_description(&fmu, &tmp, |md| {
+        let at = md.find("guid=\"").expect("a guid") + 6;
+        format!("{}0{}", &md[..at], &md[at + 1..])
+    });
+    std::fs::rename(&tmp, &fmu).unwrap();
+    // The FMU logs an error at fmi2Instantiate; the reader of stderr is gone.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_crashsim"))
+        .args(["check", "--ssp", d.path().to_str().unwrap()])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stderr.take());
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(1), "{status:?}");
+}
