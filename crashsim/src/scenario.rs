@@ -118,6 +118,20 @@ impl Scenario {
             "s",
         )
         .map_err(ctx)?;
+        // The impact and the end are communication points (t_k = k·h).
+        for (name, t) in [
+            ("precrash_time", self.precrash_time),
+            ("after_impact", self.after_impact),
+        ] {
+            let n = t / self.communication_step;
+            if (n - n.round()).abs() > 1e-6 {
+                return Err(ctx(Error::new(format!(
+                    "{name} = {t} s is not a whole number of communication steps of {} s ({n:.3} steps): the {} would fall between two communication points",
+                    self.communication_step,
+                    if name == "precrash_time" { "impact" } else { "end" }
+                ))));
+            }
+        }
         for (comp, params) in &self.parameters {
             for (name, v) in params {
                 if let Some((_, _, instead)) = SET_BY_THE_STUDY

@@ -412,11 +412,12 @@ pub fn run_scenario(
     csv: Option<&Path>,
     step_override: Option<f64>,
 ) -> Result<Outcome, Error> {
-    scenario.validate()?;
     let mut scenario = scenario.clone();
     if let Some(h) = step_override {
         scenario.communication_step = h;
     }
+    // Validated with the step it runs with (the step has the range of a scenario's).
+    scenario.validate()?;
     // The CSV file is created with the full run's first row (after the search).
     let mut writer: Option<CsvWriter> = None;
     let outcome = run_scenario_with(

@@ -499,3 +499,29 @@ fn a_closed_stderr_is_no_panic_even_in_the_fmu_logger() {
     let status = child.wait().unwrap();
     assert_eq!(status.code(), Some(1), "{status:?}");
 }
+
+#[test]
+fn a_step_that_does_not_divide_the_phases_is_refused() {
+    let d = tempfile::tempdir().unwrap();
+    let o = study(
+        &d.path().join("out"),
+        &["--step", "7e-4", "--only", "case2"],
+    );
+    assert_refused(
+        &o,
+        1,
+        &["scenario case2: precrash_time = 1.5 s is not a whole number of communication steps of 0.0007 s"],
+    );
+    let s = file(
+        d.path(),
+        "s.json",
+        &short_scenario("x", "").replace(r#""after_impact":0.02"#, r#""after_impact":0.0205"#),
+    );
+    let o = study(&d.path().join("out"), &["--scenario", s.to_str().unwrap()]);
+    assert_refused(
+        &o,
+        1,
+        &["after_impact = 0.0205 s is not a whole number of communication steps"],
+    );
+    assert!(!d.path().join("out").exists(), "a refused run made --out");
+}
