@@ -145,6 +145,13 @@ fn scenario_reads_what_scenarios_prints_a_list_or_one_object() {
     );
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(d.path().join("out1/one.csv").is_file());
+    // stderr is not a terminal: the line of the scenario, no progress bar.
+    assert!(
+        stderr(&o).starts_with("one: v0 = 15.000000 m/s"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!stderr(&o).contains(['\r', '\x1b']), "{:?}", stderr(&o));
 
     let empty = file(d.path(), "empty.json", "[]");
     assert_refused(
