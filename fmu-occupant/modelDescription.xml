@@ -1,9 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="occupant" guid="{3b6a54dc-96da-7a3a-40b8-20511dfe76f5}" description="Three-mass occupant (lower body, middle body, head and neck) on a two-spring seat belt, driven by the vehicle motion" author="crash co-simulation FMUs project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2cs 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="occupant" guid="{2ce4175e-f2fe-4f08-af52-a1ff3c99fff1}" description="Three-mass occupant (lower body, middle body, head and neck) on a two-spring seat belt, driven by the vehicle motion" author="crash co-simulation FMUs project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2cs 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="occupant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
@@ -140,83 +141,95 @@
       <Real unit="J"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="m1" valueReference="29" description="Lower-body mass, legs and pelvis (paper, secondary impact data)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.001" max="500" start="26.68"/>
+    <ScalarVariable name="neck_moment" valueReference="29" description="Neck moment: the pivot-2 spring moment k_r23 (theta3 - theta2), flexion (head forward) positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="m2" valueReference="30" description="Middle-body mass, abdomen, thorax, arms (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.001" max="500" start="46.06"/>
+    <ScalarVariable name="neck_axial_force" valueReference="30" description="Axial force of the neck on the head-neck mass at pivot 2, tension positive (gravity included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="m3" valueReference="31" description="Upper-body mass, neck and head (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.001" max="100" start="5.52"/>
+    <ScalarVariable name="neck_shear_force" valueReference="31" description="Shear force of the neck on the head-neck mass at pivot 2, perpendicular to its axis, forward positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="k_r12" valueReference="32" description="Rotational stiffness of pivot 1, acts on theta2 - theta (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="0" max="1000000" start="280"/>
+    <ScalarVariable name="m1" valueReference="32" description="Lower-body mass, legs and pelvis (paper, secondary impact data)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="500" start="26.68"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="k_r23" valueReference="33" description="Rotational stiffness of pivot 2, acts on theta3 - theta2 (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="0" max="1000000" start="200"/>
+    <ScalarVariable name="m2" valueReference="33" description="Middle-body mass, abdomen, thorax, arms (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="500" start="46.06"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="l1" valueReference="34" description="Vehicle CG to lower-body CG (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="3" start="0.3"/>
+    <ScalarVariable name="m3" valueReference="34" description="Upper-body mass, neck and head (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="100" start="5.52"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="l2" valueReference="35" description="Middle-body length, CG at mid-length (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="2" start="0.427"/>
+    <ScalarVariable name="k_r12" valueReference="35" description="Rotational stiffness of pivot 1, acts on theta2 - theta (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" max="1000000" start="280"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="l3" valueReference="36" description="Upper-body length, CG at mid-length (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="2" start="0.24"/>
+    <ScalarVariable name="k_r23" valueReference="36" description="Rotational stiffness of pivot 2, acts on theta3 - theta2 (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" max="1000000" start="200"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="l4" valueReference="37" description="Lever arm of the upper belt on the middle body, eq 22b (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="2" start="0.3"/>
+    <ScalarVariable name="l1" valueReference="37" description="Vehicle CG to lower-body CG (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="3" start="0.3"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="l5" valueReference="38" description="Vehicle CG to the upper belt anchor (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="3" start="0.35"/>
+    <ScalarVariable name="l2" valueReference="38" description="Middle-body length, CG at mid-length (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="2" start="0.427"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="beta" valueReference="39" description="Angle from the vertical to the line vehicle CG - lower-body CG (project default 60 deg: lower body 0.26 m behind, 0.15 m above the CG)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="1.0471975511965976"/>
+    <ScalarVariable name="l3" valueReference="39" description="Upper-body length, CG at mid-length (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="2" start="0.24"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="gamma" valueReference="40" description="Angle from the vertical to the line vehicle CG - upper belt anchor (project default 30 deg: anchor 0.30 m above, 0.175 m behind the CG)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0.5235987755982988"/>
+    <ScalarVariable name="l4" valueReference="40" description="Lever arm of the upper belt on the middle body, eq 22b (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="2" start="0.3"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="belt_stiffness_total" valueReference="41" description="Total seat-belt stiffness, lower + upper (paper: 98.1 kN/m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" max="100000000" start="98100"/>
+    <ScalarVariable name="l5" valueReference="41" description="Vehicle CG to the upper belt anchor (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="3" start="0.35"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="belt_upper_share" valueReference="42" description="Share of stiffness and damping in the upper belt (paper: upper:lower = 2:3)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.4"/>
+    <ScalarVariable name="beta" valueReference="42" description="Angle from the vertical to the line vehicle CG - lower-body CG (project default 60 deg: lower body 0.26 m behind, 0.15 m above the CG)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="1.0471975511965976"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="belt_damping_ratio" valueReference="43" description="Belt damping ratio: c_total = 2 ratio sqrt(k_total (m1+m2+m3)) (paper: 20 %, read as a damping ratio)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="10" start="0.2"/>
+    <ScalarVariable name="gamma" valueReference="43" description="Angle from the vertical to the line vehicle CG - upper belt anchor (project default 30 deg: anchor 0.30 m above, 0.175 m behind the CG)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="slack_lower" valueReference="44" description="Lower belt slack (paper: zero)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="0.5" start="0"/>
+    <ScalarVariable name="belt_stiffness_total" valueReference="44" description="Total seat-belt stiffness, lower + upper (paper: 98.1 kN/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" max="100000000" start="98100"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="slack_upper" valueReference="45" description="Upper belt slack (paper: zero)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="0.5" start="0"/>
+    <ScalarVariable name="belt_upper_share" valueReference="45" description="Share of stiffness and damping in the upper belt (paper: upper:lower = 2:3)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.4"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="cg_height" valueReference="46" description="Vehicle CG height above the road; only the level of V (paper: 0.452 m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="5" start="0.452"/>
+    <ScalarVariable name="belt_damping_ratio" valueReference="46" description="Belt damping ratio: c_total = 2 ratio sqrt(k_total (m1+m2+m3)) (paper: 20 %, read as a damping ratio)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="10" start="0.2"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="gravity" valueReference="47" description="Gravitational acceleration (project default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" max="100" start="9.81"/>
+    <ScalarVariable name="slack_lower" valueReference="47" description="Lower belt slack (paper: zero)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="internal_step" valueReference="48" description="Internal central-difference step; must also satisfy internal_step * omega_max &lt;= 1 (project default 1e-5 s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="slack_upper" valueReference="48" description="Upper belt slack (paper: zero)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="cg_height" valueReference="49" description="Vehicle CG height above the road; only the level of V (paper: 0.452 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="5" start="0.452"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="gravity" valueReference="50" description="Gravitational acceleration (project default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" max="100" start="9.81"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="internal_step" valueReference="51" description="Internal central-difference step; must also satisfy internal_step * omega_max &lt;= 1 (project default 1e-5 s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-9" max="0.01" start="1e-5"/>
     </ScalarVariable>
   </ModelVariables>
@@ -243,6 +256,9 @@
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -266,6 +282,9 @@
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -124,6 +124,27 @@ pub struct Outputs {
     /// Energy dissipated in the belt dampers since the start, J.
     #[fmi(unit = "J")]
     pub energy_dissipated: f64,
+    /// Neck moment: the pivot-2 spring moment k_r23 (theta3 - theta2), flexion (head forward) positive
+    ///
+    /// Moment of the pivot-2 spring, `k_r23 (θ3 − θ2)`, N m, positive in flexion (the head-neck
+    /// mass rotated forward of the middle body). The neck criterion Nij reads it as the neck's
+    /// bending moment (an estimate: the neck of a 3-mass model, not a dummy's load cell).
+    #[fmi(unit = "N.m")]
+    pub neck_moment: f64,
+    /// Axial force of the neck on the head-neck mass at pivot 2, tension positive (gravity included)
+    ///
+    /// Axial force the neck (pivot 2) exerts on the head-neck mass, along its axis, N: tension
+    /// (pulling the mass toward pivot 2) positive. From Newton's law for the mass, `m3 (a3 −
+    /// g)` with `a3` the absolute acceleration of its CG (heave included) and `g` gravity, so
+    /// at rest it is the compression `−m3 g`.
+    #[fmi(unit = "N")]
+    pub neck_axial_force: f64,
+    /// Shear force of the neck on the head-neck mass at pivot 2, perpendicular to its axis, forward positive
+    ///
+    /// Shear force the neck (pivot 2) exerts on the head-neck mass, perpendicular to its axis
+    /// (forward when upright positive), N; the other component of `m3 (a3 − g)`.
+    #[fmi(unit = "N")]
+    pub neck_shear_force: f64,
 }
 
 /// State of the occupant model. Serialising and deserialising it (parameters
@@ -334,6 +355,10 @@ impl Occupant {
         let (fl, fu) = belt_forces(p, &q, &qd, m);
         let acc = cg_accelerations(p, &q, &qd, &qdd, m);
         let norm = |(ax, ay): (f64, f64)| ax.hypot(ay);
+        // force of pivot 2 on the head-neck mass (Newton: m3 a3 = F + m3 g, y up), in its axis
+        // (s3, c3) and across it (c3, -s3)
+        let (s3, c3) = q[2].sin_cos();
+        let (fx, fy) = (p.m3 * acc[2].0, p.m3 * (acc[2].1 + p.gravity));
         Outputs {
             x1: q[0],
             x1_dot: qd[0],
@@ -358,6 +383,9 @@ impl Occupant {
             energy_kinetic: kinetic_energy(p, &q, &qd, m),
             energy_potential: potential_energy(p, &q, m),
             energy_dissipated: self.energy_dissipated,
+            neck_moment: p.k_r23 * (q[2] - q[1]),
+            neck_axial_force: -(fx * s3 + fy * c3),
+            neck_shear_force: fx * c3 - fy * s3,
         }
     }
 }
