@@ -80,29 +80,75 @@ pub fn run_units<'p>(
     sink: &mut Sink,
     instantiate: &mut Instantiate<'_, 'p>,
 ) -> Result<(), Error> {
-    let grid = Grid::new(&settings)?;
+    run_on(
+        plan,
+        overrides,
+        Grid::new(&settings, None)?,
+        &settings,
+        sink,
+        instantiate,
+    )
+}
+
+/// A finer communication step from a time on: the run is the same as without up to `from`
+/// (which must be a communication point), then steps `step` long.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Refine {
+    pub from: f64,
+    pub step: f64,
+}
+
+/// [`run`] with the communication step refined from `refine.from` on.
+pub fn run_refined(
+    plan: &Plan,
+    overrides: &Overrides,
+    settings: Settings,
+    refine: Refine,
+    sink: &mut Sink,
+) -> Result<(), Error> {
+    let grid = Grid::new(&settings, Some(refine))?;
+    run_on(plan, overrides, grid, &settings, sink, &mut |i| {
+        Ok(Box::new(Instance::new(
+            &plan.fmus[i],
+            &plan.names[i],
+            false,
+        )?))
+    })
+}
+
+fn run_on<'p>(
+    plan: &'p Plan,
+    overrides: &Overrides,
+    grid: Grid,
+    settings: &Settings,
+    sink: &mut Sink,
+    instantiate: &mut Instantiate<'_, 'p>,
+) -> Result<(), Error> {
     let units = set_up(plan, overrides, &grid, instantiate)?;
-    let mut system = Coupled::new(plan, units, &settings);
+    let mut system = Coupled::new(plan, units, settings);
     system.initialize()?;
     sink(grid.start, &system.curr)?;
     for k in 0..grid.steps {
-        system.step(grid.time(k))?;
+        system.step(grid.time(k), grid.step(k))?;
         sink(grid.time(k + 1), &system.curr)?;
     }
     system.terminate()
 }
 
-/// The communication points of a run: `t_k = start + k·h` for `k = 0..=steps`.
+/// The communication points of a run: `t_k = start + k·h` for `k = 0..=steps`; with a
+/// refinement, `t_k = t_s + (k − k_s)·h_f` from the `k_s`-th point `t_s` on.
 struct Grid {
     start: f64,
     h: f64,
     steps: u64,
     /// `t_steps`, the stop time the FMUs are told.
     stop: f64,
+    /// `(k_s, t_s, h_f)`.
+    fine: Option<(u64, f64, f64)>,
 }
 
 impl Grid {
-    fn new(settings: &Settings) -> Result<Grid, Error> {
+    fn new(settings: &Settings, refine: Option<Refine>) -> Result<Grid, Error> {
         let Settings {
             start,
             stop,
@@ -118,16 +164,49 @@ impl Grid {
             )));
         }
         let steps = settings.steps();
-        Ok(Grid {
+        let mut grid = Grid {
             start,
             h,
             steps,
             stop: start + steps as f64 * h,
-        })
+            fine: None,
+        };
+        if let Some(Refine { from, step: hf }) = refine {
+            let ks = ((from - start) / h).round();
+            if !(hf > 0.0 && hf.is_finite() && hf <= h) {
+                return Err(Error::new(format!(
+                    "refined communication step = {hf}: out of range (0, {h}] s"
+                )));
+            }
+            if !(ks >= 0.0 && (start + ks * h - from).abs() <= 1e-9 * h && from < grid.stop) {
+                return Err(Error::new(format!(
+                    "refinement from t = {from} s: must be a communication point (start {start} s, \
+                     step {h} s) before the stop time {} s",
+                    grid.stop
+                )));
+            }
+            let ts = start + ks * h;
+            let nf = ((stop - ts) / hf - 1e-9).ceil().max(0.0) as u64;
+            grid.steps = ks as u64 + nf;
+            grid.stop = ts + nf as f64 * hf;
+            grid.fine = Some((ks as u64, ts, hf));
+        }
+        Ok(grid)
     }
 
     fn time(&self, k: u64) -> f64 {
-        self.start + k as f64 * self.h
+        match self.fine {
+            Some((ks, ts, hf)) if k >= ks => ts + (k - ks) as f64 * hf,
+            _ => self.start + k as f64 * self.h,
+        }
+    }
+
+    /// The length of communication step `k` (from `t_k`).
+    fn step(&self, k: u64) -> f64 {
+        match self.fine {
+            Some((ks, _, hf)) if k >= ks => hf,
+            _ => self.h,
+        }
     }
 }
 
@@ -240,7 +319,8 @@ impl<'p> Coupled<'p> {
 
     /// One communication step from `t`: each component in turn gets its inputs, steps and
     /// gives its outputs.
-    fn step(&mut self, t: f64) -> Result<(), Error> {
+    fn step(&mut self, t: f64, h: f64) -> Result<(), Error> {
+        self.h = h;
         self.prev.copy_from_slice(&self.curr);
         for i in 0..self.units.len() {
             self.set_inputs(i, Feed::Step)?;

@@ -15,6 +15,12 @@ const USAGE: &str = "usage:
       Loads the system and checks every connection and parameter binding, then exits.
   crashsim scenarios
       Prints the built-in scenarios as JSON (a starting point for your own).
+  crashsim criteria FILE.csv [--t0 T]
+      Prints the injury criteria of a run's CSV as JSON (hic15, hic36, chest_3ms_g, nij, olc_g
+      with their windows or times, after time zero T, default the first sample). Needs a `time`
+      column sampled every 1e-4 s or finer (the study writes DIR/<id>_10khz.csv) and
+      occupant.head_acceleration, occupant.chest_acceleration (m/s²); Nij needs
+      occupant.neck_axial_force and occupant.neck_moment, OLC vehicle.v.
 
   --ssp FILE         the system (default: dist/crash.ssp)
   --controller FMU   use this controller FMU instead of the system's (same contract variables)
@@ -163,8 +169,51 @@ fn study(args: &Args) -> Result<(), Error> {
     Ok(())
 }
 
+/// `crashsim criteria FILE.csv [--t0 T]`: the criteria of a CSV as JSON on stdout.
+fn criteria_command(args: &[String]) -> Result<(), Error> {
+    let mut file = None;
+    let mut t0 = None;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--t0" => {
+                let v = it
+                    .next()
+                    .ok_or_else(|| Error::new(format!("--t0 needs a value\n{USAGE}")))?;
+                t0 = Some(
+                    v.parse::<f64>()
+                        .ok()
+                        .filter(|x| x.is_finite())
+                        .ok_or_else(|| Error::new(format!("--t0 {v}: not a finite number")))?,
+                );
+            }
+            "-h" | "--help" => return Err(Error::new(USAGE)),
+            f if file.is_none() && !f.starts_with("--") => file = Some(PathBuf::from(f)),
+            other => return Err(Error::new(format!("unknown argument {other}\n{USAGE}"))),
+        }
+    }
+    let file = file.ok_or_else(|| Error::new(format!("criteria needs a CSV file\n{USAGE}")))?;
+    let what = |e: criteria::Error| Error::new(format!("{}: {e}", file.display()));
+    let tab = criteria::csv::Table::read(&file).map_err(what)?;
+    let ch = criteria::report::Channels::from_table(&tab, t0).map_err(what)?;
+    let report = criteria::report::evaluate(&ch).map_err(what)?;
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&report.to_json()).expect("json")
+    );
+    Ok(())
+}
+
 fn main() {
     crashsim::logging::init();
+    let argv: Vec<String> = std::env::args().skip(1).collect();
+    if argv.first().map(String::as_str) == Some("criteria") {
+        if let Err(e) = criteria_command(&argv[1..]) {
+            eprintln!("crashsim: {e}");
+            std::process::exit(1);
+        }
+        return;
+    }
     let result = parse().and_then(|args| match args.command.as_str() {
         "study" => study(&args),
         "check" => load(&args).map(|(s, p)| {

@@ -284,6 +284,8 @@ pub struct Outcome {
     pub energy_residual: f64,
     /// Lowest vehicle speed after the impact (negative: the car rebounds), m/s.
     pub rebound_speed: f64,
+    /// The injury criteria of the scenario's criteria run ([`criteria_outputs`]), if made.
+    pub criteria: Option<serde_json::Value>,
 }
 
 /// Follows a run of a scenario and keeps the summary's quantities: the peaks after the impact,
@@ -346,6 +348,7 @@ impl Tracker {
             peaks: PEAKS.iter().map(|p| p.key).zip(self.peaks).collect(),
             energy_residual: self.residual,
             rebound_speed: self.rebound,
+            criteria: None,
             scenario,
         }
     }
@@ -390,7 +393,111 @@ pub fn run_scenario(
     if let Some(w) = writer {
         w.finish()?;
     }
+    let mut outcome = outcome;
+    if let Some(p) = csv {
+        let dir = p.parent().unwrap_or(Path::new("."));
+        outcome.criteria = Some(criteria_outputs(plan, &outcome, dir)?);
+    }
     Ok(outcome)
+}
+
+/// The communication step of the criteria run after the impact, s: 10 kHz, what the CFC 1000
+/// filter of the head acceleration needs (`criteria::filter`).
+pub const CRITERIA_STEP: f64 = 1e-4;
+
+/// The criteria run of a resolved scenario: the same run as the study's (same v0, barrier and
+/// communication steps, so the same numbers) up to the impact, then communication steps of
+/// [`CRITERIA_STEP`]. Returns every output from the impact on (`time` first, as in the CSV).
+pub fn criteria_record(plan: &Plan, o: &Outcome) -> Result<criteria::csv::Table, Error> {
+    let sc = &o.scenario;
+    let ov = overrides(plan, sc, o.resolved.v0, o.resolved.barrier_distance)?;
+    let mut names = vec![criteria::report::columns::TIME.to_string()];
+    names.extend(plan.columns());
+    let mut columns: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
+    let refine = cosim::Refine {
+        from: sc.precrash_time,
+        step: CRITERIA_STEP.min(sc.communication_step),
+    };
+    cosim::run_refined(plan, &ov, full_run_settings(sc), refine, &mut |t, row| {
+        if t >= sc.precrash_time - 1e-12 {
+            columns[0].push(t);
+            for (c, v) in columns[1..].iter_mut().zip(row) {
+                c.push(*v);
+            }
+        }
+        Ok(())
+    })?;
+    Ok(criteria::csv::Table { names, columns })
+}
+
+/// Makes the criteria run of `o` and writes, in `dir`: `<id>_10khz.csv` (every output from the
+/// impact on) and the ISO-MME 1.6 data set `isomme/<id>/`; returns the criteria JSON (what
+/// `crashsim criteria <id>_10khz.csv` prints) with where the record is.
+pub fn criteria_outputs(plan: &Plan, o: &Outcome, dir: &Path) -> Result<serde_json::Value, Error> {
+    let id = &o.scenario.id;
+    let crit = |e: criteria::Error| Error::new(format!("scenario {id}: criteria: {e}"));
+    let tab = criteria_record(plan, o)?;
+    let csv = dir.join(format!("{id}_10khz.csv"));
+    write_table(&csv, &tab)?;
+    let ch = criteria::report::Channels::from_table(&tab, None).map_err(crit)?;
+    let mut json = criteria::report::evaluate(&ch).map_err(crit)?.to_json();
+    let test = criteria::isomme::Test {
+        id: id.clone(),
+        title: o.scenario.title.clone(),
+        impact_velocity: o.resolved.impact_speed,
+        vehicle_mass: None,
+        comments: vec![format!(
+            "time zero: the impact, t = {} s of the run; v0 = {:?} m/s",
+            o.scenario.precrash_time, o.resolved.v0
+        )],
+    };
+    let channels = criteria::report::isomme_channels(&ch).map_err(crit)?;
+    criteria::isomme::write(&dir.join("isomme").join(id), &test, &channels).map_err(crit)?;
+    json["record"] = json!({
+        "csv": format!("{id}_10khz.csv"),
+        "isomme": format!("isomme/{id}/{id}.mme"),
+        "communication_step_after_impact_s": CRITERIA_STEP.min(o.scenario.communication_step),
+    });
+    Ok(json)
+}
+
+/// Writes a table as CSV (the shortest text that reads back to each `f64`).
+fn write_table(p: &Path, tab: &criteria::csv::Table) -> Result<(), Error> {
+    use std::fmt::Write as _;
+    let f = std::fs::File::create(p).map_err(|e| Error::new(format!("{}: {e}", p.display())))?;
+    let mut w = std::io::BufWriter::new(f);
+    writeln!(w, "{}", tab.names.join(","))?;
+    let mut line = String::new();
+    for k in 0..tab.columns.first().map_or(0, Vec::len) {
+        line.clear();
+        for (i, c) in tab.columns.iter().enumerate() {
+            let _ = write!(line, "{}{:?}", if i > 0 { "," } else { "" }, c[k]);
+        }
+        line.push('\n');
+        w.write_all(line.as_bytes())?;
+    }
+    w.flush()?;
+    Ok(())
+}
+
+/// The criteria keys a scenario's summary holds (the hook of [`summary_json`]): every key of
+/// the criteria JSON, `risk` as `injury_risk` and `t0_s`, `sample_interval_s` under `record`.
+pub fn criteria_json(o: &Outcome) -> Vec<(String, serde_json::Value)> {
+    let Some(serde_json::Value::Object(c)) = &o.criteria else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    let mut record = c.get("record").cloned().unwrap_or(json!({}));
+    for (k, v) in c {
+        match k.as_str() {
+            "record" => {}
+            "t0_s" | "sample_interval_s" => record[k] = v.clone(),
+            "risk" => out.push(("injury_risk".to_string(), v.clone())),
+            _ => out.push((k.clone(), v.clone())),
+        }
+    }
+    out.push(("criteria_record".to_string(), record));
+    out
 }
 
 /// Resolves `scenario` and makes its full run with `run`; `rows` also receives every row of
@@ -475,6 +582,9 @@ pub fn summary_json(outcomes: &[Outcome]) -> serde_json::Value {
             "communication_step_s".into(),
             json!(o.scenario.communication_step),
         );
+        for (k, v) in criteria_json(o) {
+            s.insert(k, v);
+        }
         m.insert(o.scenario.id.clone(), serde_json::Value::Object(s));
     }
     serde_json::Value::Object(m)
@@ -497,6 +607,51 @@ pub fn summary_markdown(outcomes: &[Outcome]) -> String {
         s.push_str(&row);
     }
     s.push_str("\nEach peak is the largest value after the impact, with the time after the impact at which it occurs.\n");
+    s.push_str(&criteria_markdown(outcomes));
+    s
+}
+
+/// The criteria table and the findings of each control case against the free-rolling case
+/// (case 1) of the same impact speed and pre-crash time; empty without criteria.
+pub fn criteria_markdown(outcomes: &[Outcome]) -> String {
+    let rows: Vec<(&str, &serde_json::Value)> = outcomes
+        .iter()
+        .filter_map(|o| Some((o.scenario.title.as_str(), o.criteria.as_ref()?)))
+        .collect();
+    if rows.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from("\n## Injury criteria\n\n");
+    s.push_str(&criteria::summary::table(&rows));
+    s.push_str(
+        "\nFrom the criteria run (10 kHz after the impact), filtered per SAE J211 / ISO 6487 \
+         (head CFC 1000, chest and vehicle CFC 180, neck CFC 600); HIC windows and the Nij time \
+         after the impact. Nij is an estimate (the neck of a 3-mass model); the risks are the NHTSA \
+         curves, an indication.\n",
+    );
+    let mut findings = String::new();
+    for o in outcomes {
+        let Some(c) = &o.criteria else { continue };
+        let base = outcomes.iter().find(|b| {
+            b.scenario.case == 1
+                && b.scenario.case != o.scenario.case
+                && b.scenario.impact_speed == o.scenario.impact_speed
+                && b.scenario.precrash_time == o.scenario.precrash_time
+        });
+        let Some((b, bc)) = base.and_then(|b| Some((b, b.criteria.as_ref()?))) else {
+            continue;
+        };
+        findings.push_str(&format!(
+            "- {} against {}: {}.\n",
+            o.scenario.title,
+            b.scenario.title,
+            criteria::summary::findings(c, bc).join("; ")
+        ));
+    }
+    if !findings.is_empty() {
+        s.push_str("\nEach control case against free rolling at the same impact speed:\n\n");
+        s.push_str(&findings);
+    }
     s
 }
 

@@ -10,7 +10,8 @@
 //! * [`nij`]: the neck injury criterion Nij over its four modes (Hybrid III 50th intercepts);
 //! * [`olc`]: the occupant load criterion from the vehicle's velocity;
 //! * [`risk`]: the NHTSA risk curves for HIC15 (AIS 2+, AIS 3+) and Nij (AIS 3+);
-//! * [`report`]: every criterion of a run from its channels, as JSON;
+//! * [`report`]: every criterion of a run from its channels, as JSON, and its ISO-MME channels;
+//! * [`summary`]: the criteria of several runs as a Markdown table, and their findings;
 //! * [`csv`]: reads a run's CSV (a `time` column and named columns);
 //! * [`isomme`]: writes the channels as an ISO-MME 1.6 data set.
 //!
@@ -28,6 +29,7 @@ pub mod olc;
 pub mod report;
 pub mod risk;
 mod signal;
+pub mod summary;
 
 pub use signal::Error;
 

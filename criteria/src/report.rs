@@ -29,6 +29,8 @@ pub mod columns {
     pub const NECK_MY: &str = "occupant.neck_moment";
     /// Vehicle (CG) velocity, m/s.
     pub const VEHICLE_V: &str = "vehicle.v";
+    /// Vehicle (CG) longitudinal acceleration, m/s².
+    pub const VEHICLE_A: &str = "vehicle.a";
 }
 
 /// The unfiltered channels of a run from time zero on, evenly sampled.
@@ -42,8 +44,12 @@ pub struct Channels {
     pub chest: Vec<f64>,
     /// Neck axial force (N, tension positive) and moment (N m, flexion positive), if known.
     pub neck: Option<(Vec<f64>, Vec<f64>)>,
+    /// Neck shear force, N, if known (exported, not a criterion's input).
+    pub neck_shear: Option<Vec<f64>>,
     /// Vehicle velocity, m/s, if known.
     pub vehicle_v: Option<Vec<f64>>,
+    /// Vehicle acceleration, m/s², if known (exported, not a criterion's input).
+    pub vehicle_a: Option<Vec<f64>>,
 }
 
 impl Channels {
@@ -82,7 +88,9 @@ impl Channels {
             head: cut(col(columns::HEAD)?),
             chest: cut(col(columns::CHEST)?),
             neck,
+            neck_shear: tab.column(columns::NECK_FX).map(cut),
             vehicle_v: tab.column(columns::VEHICLE_V).map(cut),
+            vehicle_a: tab.column(columns::VEHICLE_A).map(cut),
         })
     }
 }
@@ -246,4 +254,116 @@ impl Report {
             },
         })
     }
+}
+
+/// The ISO-MME channels of a run (from its time zero): the head and chest resultant
+/// accelerations unfiltered and filtered as the criteria use them (CFC 1000, CFC 180), the neck
+/// loads (CFC 600) and the vehicle's velocity and acceleration (unfiltered). Codes: ISO/TS 13499
+/// RED B, test object 1 (the vehicle), position 1 (front left: the driver), dummy type H3 (the
+/// criteria's intercepts; the occupant is a 3-mass model, the channel names say so).
+pub fn isomme_channels(ch: &Channels) -> Result<Vec<crate::isomme::Channel>, Error> {
+    let dt = sample_interval(&ch.t, columns::TIME)?;
+    let mut out = Vec::new();
+    let mut add =
+        |code: &str, name: &str, source: &str, unit: &str, cfc: Option<Cfc>, x: &[f64]| {
+            let data = match cfc {
+                Some(c) => filter(x, dt, c).map_err(|e| Error::new(format!("{source}: {e}")))?,
+                None => x.to_vec(),
+            };
+            out.push(crate::isomme::Channel {
+                code: code.to_string(),
+                name: name.to_string(),
+                source: source.to_string(),
+                unit: unit.to_string(),
+                cfc,
+                t0: 0.0,
+                dt,
+                data,
+            });
+            Ok::<(), Error>(())
+        };
+    let acc = "m/(s*s)";
+    use columns::*;
+    add(
+        "11HEAD0000H3ACR0",
+        "HEAD ACCELERATION RESULTANT (upper-body CG)",
+        HEAD,
+        acc,
+        None,
+        &ch.head,
+    )?;
+    add(
+        "11HEAD0000H3ACRA",
+        "HEAD ACCELERATION RESULTANT (upper-body CG)",
+        HEAD,
+        acc,
+        Some(Cfc::Cfc1000),
+        &ch.head,
+    )?;
+    add(
+        "11CHST0000H3ACR0",
+        "CHEST ACCELERATION RESULTANT (middle-body CG)",
+        CHEST,
+        acc,
+        None,
+        &ch.chest,
+    )?;
+    add(
+        "11CHST0000H3ACRC",
+        "CHEST ACCELERATION RESULTANT (middle-body CG)",
+        CHEST,
+        acc,
+        Some(Cfc::Cfc180),
+        &ch.chest,
+    )?;
+    if let Some((fz, my)) = &ch.neck {
+        let est = "estimate: pivot 2 of the 3-mass model";
+        add(
+            "11NECKUP00H3FOZB",
+            &format!("NECK AXIAL FORCE, tension positive ({est})"),
+            NECK_FZ,
+            "N",
+            Some(Cfc::Cfc600),
+            fz,
+        )?;
+        add(
+            "11NECKUP00H3MOYB",
+            &format!("NECK MOMENT, flexion positive ({est})"),
+            NECK_MY,
+            "Nm",
+            Some(Cfc::Cfc600),
+            my,
+        )?;
+        if let Some(fx) = &ch.neck_shear {
+            add(
+                "11NECKUP00H3FOXB",
+                &format!("NECK SHEAR FORCE on the head, forward positive ({est})"),
+                NECK_FX,
+                "N",
+                Some(Cfc::Cfc600),
+                fx,
+            )?;
+        }
+    }
+    if let Some(v) = &ch.vehicle_v {
+        add(
+            "10VEHCCG0000VEX0",
+            "VEHICLE VELOCITY X (CG)",
+            VEHICLE_V,
+            "m/s",
+            None,
+            v,
+        )?;
+    }
+    if let Some(a) = &ch.vehicle_a {
+        add(
+            "10VEHCCG0000ACX0",
+            "VEHICLE ACCELERATION X (CG)",
+            VEHICLE_A,
+            acc,
+            None,
+            a,
+        )?;
+    }
+    Ok(out)
 }
