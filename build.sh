@@ -11,6 +11,7 @@ cd "$(dirname "$0")"
 ROOT=$(pwd)
 VENV="${VENV:-$ROOT/.venv}"   # a venv set in the environment is used instead (and made if missing)
 PY="$VENV/bin/python"
+PYISOMME_VENV="${PYISOMME_VENV:-$ROOT/.venv-pyisomme}"   # pyisomme's own venv (tests only)
 
 log() { printf '\n==> %s\n' "$*"; }
 
@@ -56,6 +57,15 @@ install_prerequisites() {
         log "installing Python packages (tests/requirements.txt)"
         "$PY" -m pip install -q --disable-pip-version-check -r tests/requirements.txt
         cp tests/requirements.txt "$VENV/.requirements.installed"
+    fi
+    # pyisomme for tests/test_criteria.py, in a venv of its own: it pins numpy ~= 1.26 and
+    # matplotlib ~= 3.7, which the venv above cannot hold (tests/requirements-pyisomme.txt).
+    if ! cmp -s tests/requirements-pyisomme.txt "$PYISOMME_VENV/.requirements.installed"; then
+        log "installing pyisomme in $PYISOMME_VENV (tests/requirements-pyisomme.txt)"
+        [[ -x "$PYISOMME_VENV/bin/python" ]] || python3 -m venv "$PYISOMME_VENV"
+        "$PYISOMME_VENV/bin/python" -m pip install -q --disable-pip-version-check \
+            -r tests/requirements-pyisomme.txt
+        cp tests/requirements-pyisomme.txt "$PYISOMME_VENV/.requirements.installed"
     fi
 }
 

@@ -15,12 +15,14 @@ const USAGE: &str = "usage:
       Loads the system and checks every connection and parameter binding, then exits.
   crashsim scenarios
       Prints the built-in scenarios as JSON (a starting point for your own).
-  crashsim criteria FILE.csv [--t0 T]
+  crashsim criteria FILE.csv [--t0 T] [--prefiltered]
       Prints the injury criteria of a run's CSV as JSON (hic15, hic36, chest_3ms_g, nij, olc_g
       with their windows or times, after time zero T, default the first sample). Needs a `time`
       column sampled every 1e-4 s or finer (the study writes DIR/<id>_10khz.csv) and
       occupant.head_acceleration, occupant.chest_acceleration (m/s²); Nij needs
-      occupant.neck_axial_force and occupant.neck_moment, OLC vehicle.v.
+      occupant.neck_axial_force and occupant.neck_moment, OLC vehicle.v. The channels are
+      filtered as SAE J211 / ISO 6487 prescribe; --prefiltered takes them as they are (already
+      filtered), at any sample interval.
 
   --ssp FILE         the system (default: dist/crash.ssp)
   --controller FMU   use this controller FMU instead of the system's (same contract variables)
@@ -173,6 +175,7 @@ fn study(args: &Args) -> Result<(), Error> {
 fn criteria_command(args: &[String]) -> Result<(), Error> {
     let mut file = None;
     let mut t0 = None;
+    let mut prefiltered = false;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -187,6 +190,7 @@ fn criteria_command(args: &[String]) -> Result<(), Error> {
                         .ok_or_else(|| Error::new(format!("--t0 {v}: not a finite number")))?,
                 );
             }
+            "--prefiltered" => prefiltered = true,
             "-h" | "--help" => return Err(Error::new(USAGE)),
             f if file.is_none() && !f.starts_with("--") => file = Some(PathBuf::from(f)),
             other => return Err(Error::new(format!("unknown argument {other}\n{USAGE}"))),
@@ -196,7 +200,7 @@ fn criteria_command(args: &[String]) -> Result<(), Error> {
     let what = |e: criteria::Error| Error::new(format!("{}: {e}", file.display()));
     let tab = criteria::csv::Table::read(&file).map_err(what)?;
     let ch = criteria::report::Channels::from_table(&tab, t0).map_err(what)?;
-    let report = criteria::report::evaluate(&ch).map_err(what)?;
+    let report = criteria::report::evaluate_with(&ch, prefiltered).map_err(what)?;
     println!(
         "{}",
         serde_json::to_string_pretty(&report.to_json()).expect("json")

@@ -120,8 +120,9 @@ impl Cfc {
     }
 }
 
-/// The uniform sample interval of `t`, s: fails if the times are not evenly spaced (to 1e-6
-/// of the interval) or fewer than two.
+/// The uniform sample interval of `t`, s, rounded to 12 significant digits (so that the grid
+/// `t0 + k·h` of a run gives `h` itself, not `h` off by the rounding of `t0`): fails if the
+/// times are not evenly spaced (to 1e-6 of the interval) or fewer than two.
 pub fn sample_interval(t: &[f64], what: &str) -> Result<f64, Error> {
     if t.len() < 2 {
         return Err(Error::new(format!(
@@ -141,7 +142,7 @@ pub fn sample_interval(t: &[f64], what: &str) -> Result<f64, Error> {
             )));
         }
     }
-    Ok(dt)
+    Ok(format!("{dt:.11e}").parse().expect("a number"))
 }
 
 fn pass(c: &[f64; 5], x: &[f64]) -> Vec<f64> {

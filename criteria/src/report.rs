@@ -112,6 +112,8 @@ pub struct Report {
     pub chest_peak: (f64, f64),
     pub nij: Option<nij::Nij>,
     pub olc: Option<Result<olc::Olc, Error>>,
+    /// The channels were taken as given, not filtered here.
+    pub prefiltered: bool,
 }
 
 fn peak(t: &[f64], x: &[f64]) -> (f64, f64) {
@@ -138,10 +140,19 @@ pub struct Filtered {
     pub vehicle_v: Option<Vec<f64>>,
 }
 
-/// Filters the channels with the classes of the criteria (see the module table).
-pub fn filtered(ch: &Channels) -> Result<(Filtered, f64), Error> {
+/// Filters the channels with the classes of the criteria (see the module table); with
+/// `prefiltered` the channels are taken as they are (already filtered, e.g. a laboratory's CFC
+/// channels), only converted to g.
+pub fn filtered(ch: &Channels, prefiltered: bool) -> Result<(Filtered, f64), Error> {
     let dt = sample_interval(&ch.t, columns::TIME)?;
     let ctx = |name: &'static str| move |e: Error| Error::new(format!("{name}: {e}"));
+    let filter = |x: &[f64], dt: f64, c: Cfc| {
+        if prefiltered {
+            Ok(x.to_vec())
+        } else {
+            filter(x, dt, c)
+        }
+    };
     let to_g = |x: Vec<f64>| x.into_iter().map(|v| v / G0).collect::<Vec<_>>();
     let head_g = to_g(filter(&ch.head, dt, Cfc::Cfc1000).map_err(ctx(columns::HEAD))?);
     let chest_g = to_g(filter(&ch.chest, dt, Cfc::Cfc180).map_err(ctx(columns::CHEST))?);
@@ -170,9 +181,14 @@ pub fn filtered(ch: &Channels) -> Result<(Filtered, f64), Error> {
     ))
 }
 
-/// Computes every criterion of `ch`.
+/// Computes every criterion of `ch` from its channels filtered as the module table says.
 pub fn evaluate(ch: &Channels) -> Result<Report, Error> {
-    let (f, dt) = filtered(ch)?;
+    evaluate_with(ch, false)
+}
+
+/// [`evaluate`], or with `prefiltered` from the channels as they are (see [`filtered`]).
+pub fn evaluate_with(ch: &Channels, prefiltered: bool) -> Result<Report, Error> {
+    let (f, dt) = filtered(ch, prefiltered)?;
     let t = &f.t;
     let nij = match &f.neck {
         Some((fz, my)) => Some(nij::nij(t, fz, my, &nij::HYBRID_III_50TH)?),
@@ -189,6 +205,7 @@ pub fn evaluate(ch: &Channels) -> Result<Report, Error> {
         chest_peak: peak(t, &f.chest_g),
         nij,
         olc: f.vehicle_v.as_ref().map(|v| olc::olc(t, v)),
+        prefiltered,
     })
 }
 
@@ -197,9 +214,16 @@ impl Report {
     /// window or time), the peaks, the risks and the filters; a criterion whose channels are
     /// missing is `null`.
     pub fn to_json(&self) -> Value {
+        let cfc = |c: &str| -> Value {
+            if self.prefiltered {
+                json!(format!("as given (prefiltered; the standard asks {c})"))
+            } else {
+                json!(c)
+            }
+        };
         let hic = |h: &hic::Hic| {
             json!({"value": h.value, "t1": h.t1, "t2": h.t2,
-                   "channel": columns::HEAD, "filter": "CFC 1000"})
+                   "channel": columns::HEAD, "filter": cfc("CFC 1000")})
         };
         let nij = self.nij.as_ref().map(|n| {
             let mut modes = serde_json::Map::new();
@@ -214,7 +238,7 @@ impl Report {
             json!({
                 "value": n.max.value, "time": n.max.time, "mode": n.mode.name(),
                 "modes": modes,
-                "channels": [columns::NECK_FZ, columns::NECK_MY], "filter": "CFC 600",
+                "channels": [columns::NECK_FZ, columns::NECK_MY], "filter": cfc("CFC 600"),
                 "intercepts": "Hybrid III 50th male, FMVSS 208 S6.6(a): 6806 N tension, \
                     6160 N compression, 310 N m flexion, 135 N m extension",
                 "note": "estimate: the neck is the pivot-2 spring of a 3-mass occupant model, \
@@ -225,7 +249,7 @@ impl Report {
         let olc = match &self.olc {
             None => Value::Null,
             Some(Ok(o)) => json!({"value": o.value_g, "t1": o.t1, "t2": o.t2,
-                                  "channel": columns::VEHICLE_V, "filter": "CFC 180"}),
+                                  "channel": columns::VEHICLE_V, "filter": cfc("CFC 180")}),
             Some(Err(e)) => json!({"value": null, "error": e.0}),
         };
         json!({
@@ -239,7 +263,7 @@ impl Report {
                 "continuous": {"value": self.chest_3ms_continuous.value,
                                "t1": self.chest_3ms_continuous.t1,
                                "t2": self.chest_3ms_continuous.t2},
-                "channel": columns::CHEST, "filter": "CFC 180",
+                "channel": columns::CHEST, "filter": cfc("CFC 180"),
             },
             "nij": nij,
             "olc_g": olc,
