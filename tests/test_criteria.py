@@ -273,3 +273,38 @@ def test_criteria_refuses_a_coarse_record(rust_study):  # noqa: F811
     assert proc.returncode == 1
     assert "sample interval 0.001 s is out of range for the CFC 1000 filter" in proc.stderr
     assert "occupant.head_acceleration" in proc.stderr
+
+
+def test_plot_study_draws_the_criteria_figures(rust_study):  # noqa: F811
+    import sys
+
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "tools" / "plot_study.py"), str(rust_study)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr
+    index = (rust_study / "figures" / "index.md").read_text()
+    for stem in (
+        "fig22_head_acceleration_hic15",
+        "fig23_chest_acceleration_3ms",
+        "fig24_criteria_per_case",
+    ):
+        assert (rust_study / "figures" / f"{stem}.png").stat().st_size > 10_000, stem
+        assert f"[{stem}.png]" in index, stem
+
+
+def test_readme_criteria_table_and_findings_come_from_the_summary(rust_study):  # noqa: F811
+    """The README's criteria block is summary.md's criteria table and findings of the study."""
+    readme = (ROOT / "README.md").read_text()
+    start = readme.index("<!-- BEGIN CRITERIA")
+    block = readme[start : readme.index("<!-- END CRITERIA -->", start)]
+    md = (rust_study / "summary.md").read_text()
+    section = md[md.index("## Injury criteria") :]
+
+    def rows(text):
+        return [line for line in text.splitlines() if line.startswith(("|", "- "))]
+
+    assert rows(block) == rows(section)
+    assert len(rows(block)) == 2 + len(SCENARIO_IDS) + 4

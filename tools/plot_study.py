@@ -12,6 +12,11 @@ summary.json (keys impact_time_s, impact_time, precrash_time_s or precrash_time 
 scenario) when it is there, else it is 0 s for `validation` and 1.5 s for the cases.
 Figures whose scenario CSVs are all missing are skipped with a note (so a run with
 `--only` works too); a figure with some of its cases missing is drawn with the others.
+
+The injury-criteria figures (fig22-fig24) read the filtered channels of the ISO-MME data sets
+RESULTS_DIR/isomme/<id>/ and the criteria of summary.json, both written by the master (the
+filtering and the criteria are computed there, not here): the head acceleration (CFC 1000) with
+the HIC15 window, the chest acceleration (CFC 180) with its 3 ms level, the criteria per case.
 """
 
 import argparse
@@ -130,6 +135,97 @@ def load_csv(path):
     return {name: data[:, i] for i, name in enumerate(header)}
 
 
+G0 = 9.80665  # m/s², the criteria's g (crates criteria::G0)
+
+
+def load_isomme(rdir, sid):
+    """The channels of the ISO-MME data set RESULTS_DIR/isomme/<sid>/: {code: (t, values)}."""
+    chdir = os.path.join(rdir, "isomme", sid, "Channel")
+    out = {}
+    if not os.path.isdir(chdir):
+        return out
+    for name in sorted(os.listdir(chdir)):
+        stem, _, ext = name.rpartition(".")
+        if stem != sid or not ext.isdigit():
+            continue
+        head, values = {}, []
+        with open(os.path.join(chdir, name)) as f:
+            for line in f:
+                if not values and ":" in line:
+                    k, _, v = line.partition(":")
+                    head[k.strip()] = v.strip()
+                elif line.strip():
+                    values.append(float(line))
+        dt = float(head["Sampling interval"])
+        t0 = float(head.get("Time of first sample", 0.0))
+        out[head["Channel code"]] = (t0 + dt * np.arange(len(values)), np.array(values))
+    return out
+
+
+def criteria_figures(rdir, figdir, summary):
+    """fig22-fig24 (see the module doc); returns their index entries."""
+    sids = [s for s in ["validation"] + CASES if s in summary and "hic15" in summary[s]]
+    chans = {s: load_isomme(rdir, s) for s in sids}
+    sids = [s for s in sids if chans[s]]
+    if not sids:
+        print("skip fig22-fig24: no criteria in summary.json or no isomme/<id>/ data sets")
+        return []
+    written = []
+    ncol = 3
+    nrow = (len(sids) + ncol - 1) // ncol
+    for stem, code, key, ylabel, title, caption in [
+        ("fig22_head_acceleration_hic15", "11HEAD0000H3ACRA", "hic15",
+         "Head acceleration, CFC 1000 (g)", "Head resultant acceleration and HIC15 window",
+         "head (upper-body CG) resultant acceleration, CFC 1000, with the HIC15 window"),
+        ("fig23_chest_acceleration_3ms", "11CHST0000H3ACRC", "chest_3ms_g",
+         "Chest acceleration, CFC 180 (g)", "Chest resultant acceleration and 3 ms level",
+         "chest (middle-body CG) resultant acceleration, CFC 180, with the cumulative 3 ms "
+         "level and the span above it"),
+    ]:
+        fig, axes = plt.subplots(nrow, ncol, figsize=(11.0, 3.2 * nrow), sharex=True,
+                                 sharey=True, constrained_layout=True, squeeze=False)
+        for ax, sid in zip(axes.flat, sids):
+            t, y = chans[sid][code]
+            crit = summary[sid][key]
+            ax.plot(t, y / G0, **STYLES[sid])
+            ax.axvspan(crit["t1"], crit["t2"], color="tab:red", alpha=0.2)
+            if key == "hic15":
+                label = f"HIC15 = {crit['value']:.1f}\n{1e3 * crit['t1']:.1f}-{1e3 * crit['t2']:.1f} ms"
+            else:
+                ax.axhline(crit["value"], color="tab:red", linewidth=1.0)
+                label = f"3 ms: {crit['value']:.1f} g"
+            ax.text(0.97, 0.95, label, transform=ax.transAxes, ha="right", va="top",
+                    fontsize=9, bbox=dict(facecolor="white", alpha=0.8, edgecolor="none"))
+            ax.set_title(LABELS[sid], fontsize=10)
+            ax.set_xlim(0.0, t[-1])
+        for ax in axes.flat[len(sids):]:
+            ax.set_visible(False)
+        for ax in axes[-1]:
+            ax.set_xlabel("Time after impact (s)")
+        for ax in axes[:, 0]:
+            ax.set_ylabel(ylabel)
+        fig.suptitle(title)
+        fig.savefig(os.path.join(figdir, f"{stem}.png"), dpi=DPI)
+        plt.close(fig)
+        written.append((stem, caption, sids, []))
+    keys = [("hic15", "HIC15"), ("hic36", "HIC36"), ("chest_3ms_g", "chest 3 ms (g)"),
+            ("nij", "Nij (estimate)"), ("olc_g", "OLC (g)")]
+    fig, axes = plt.subplots(1, len(keys), figsize=(13.0, 3.8), constrained_layout=True)
+    x = np.arange(len(sids))
+    for ax, (k, name) in zip(axes, keys):
+        vals = [summary[s][k]["value"] if summary[s].get(k) else np.nan for s in sids]
+        ax.bar(x, vals, color=[STYLES[s]["color"] for s in sids])
+        ax.set_xticks(x, [s.replace("validation", "valid.") for s in sids], rotation=45)
+        ax.set_title(name)
+        ax.grid(axis="x", visible=False)
+    fig.suptitle("Injury criteria per case (summary.json)")
+    stem = "fig24_criteria_per_case"
+    fig.savefig(os.path.join(figdir, f"{stem}.png"), dpi=DPI)
+    plt.close(fig)
+    written.append((stem, "the injury criteria of each case side by side", sids, []))
+    return written
+
+
 def impact_time(sid, summary):
     entry = summary.get(sid) if isinstance(summary, dict) else None
     if isinstance(entry, dict):
@@ -225,6 +321,8 @@ def main(argv=None):
         fig.savefig(out, dpi=DPI)
         plt.close(fig)
         written.append((stem, caption, present, missing))
+
+    written += criteria_figures(rdir, figdir, summary)
 
     lines = [
         "# Crash study figures",
