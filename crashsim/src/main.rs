@@ -36,6 +36,26 @@ enum Command {
     /// Prints the built-in scenarios as JSON (a starting point for your own: `--scenario`
     /// reads this list, or one scenario object).
     Scenarios,
+    /// Prints the injury criteria of a run's CSV as JSON (hic15, hic36, chest_3ms_g, nij, olc_g
+    /// with their windows or times). Needs a `time` column sampled every 1e-4 s or finer (the
+    /// study writes OUT/<id>_10khz.csv) and occupant.head_acceleration,
+    /// occupant.chest_acceleration (m/s²); Nij needs occupant.neck_axial_force and
+    /// occupant.neck_moment, OLC vehicle.v. The channels are filtered as SAE J211 / ISO 6487
+    /// prescribe.
+    Criteria(CriteriaArgs),
+}
+
+#[derive(Args, Debug)]
+struct CriteriaArgs {
+    /// The run's CSV file.
+    #[arg(value_name = "FILE.csv")]
+    file: PathBuf,
+    /// Time zero of the criteria (s); default: the first sample.
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    t0: Option<f64>,
+    /// Take the channels as they are (already filtered), at any sample interval.
+    #[arg(long)]
+    prefiltered: bool,
 }
 
 #[derive(Args, Debug)]
@@ -350,6 +370,19 @@ fn check(args: &SystemArgs) -> Result<(), Error> {
     ))
 }
 
+/// `crashsim criteria FILE.csv [--t0 T]`: the criteria of a CSV as JSON on stdout.
+fn criteria_command(args: &CriteriaArgs) -> Result<(), Error> {
+    if let Some(t0) = args.t0.filter(|t| !t.is_finite()) {
+        return Err(Error::new(format!("--t0 {t0}: not a finite number")));
+    }
+    let (file, t0, prefiltered) = (&args.file, args.t0, args.prefiltered);
+    let what = |e: criteria::Error| Error::new(format!("{}: {e}", file.display()));
+    let tab = criteria::csv::Table::read(file).map_err(what)?;
+    let ch = criteria::report::Channels::from_table(&tab, t0).map_err(what)?;
+    let report = criteria::report::evaluate_with(&ch, prefiltered).map_err(what)?;
+    say(&serde_json::to_string_pretty(&report.to_json()).expect("json"))
+}
+
 fn main() {
     crashsim::logging::init();
     let cli = Cli::parse();
@@ -357,6 +390,7 @@ fn main() {
         Command::Study(args) => study(args),
         Command::Check(args) => check(args),
         Command::Scenarios => say(&serde_json::to_string_pretty(&scenario::paper()).expect("json")),
+        Command::Criteria(args) => criteria_command(args),
     };
     if let Err(e) = result {
         note(&format!("crashsim: {e}"));
