@@ -22,13 +22,22 @@ for id in "${FMUS[@]}"; do
     [[ $id =~ ^[a-z][a-z0-9_]*$ ]] || { echo "fmus.txt: \"$id\" is not a valid FMU name" >&2; exit 1; }
 done
 
+# The shipped binaries (the FMUs' libraries, the crashsim in the wheel) link against GLIBC 2.17
+# (RHEL/CentOS 7 and later, manylinux2014) through cargo-zigbuild and zig, both from PyPI
+# (tools/build-requirements.txt, in the venv). Their output is in target/.../$ZIG_TRIPLE/release/.
+ZIG_TRIPLE=x86_64-unknown-linux-gnu
+ZIG_TARGET=$ZIG_TRIPLE.2.17
+export PATH="$VENV/bin:$PATH"   # cargo-zigbuild, zig (python -m ziglang), maturin
+
 # cargo on the FMU crates with their `export` feature, in a target folder of their own (so that
 # the workspace build, where the feature is off, never overwrites the packaged libraries).
+# `fmu_cargo build` links for GLIBC 2.17 (cargo zigbuild): target/fmu/$ZIG_TRIPLE/release/lib<id>.so.
 fmu_cargo() {
     local cmd=$1; shift
-    local pkgs=() feats=()
+    local pkgs=() feats=() target=()
     for id in "${FMUS[@]}"; do pkgs+=(-p "fmu-$id"); feats+=("fmu-$id/export"); done
-    CARGO_TARGET_DIR="$ROOT/target/fmu" cargo "$cmd" --release --locked "${pkgs[@]}" \
+    if [[ $cmd == build ]]; then cmd=zigbuild; target=(--target "$ZIG_TARGET"); fi
+    CARGO_TARGET_DIR="$ROOT/target/fmu" cargo "$cmd" --release --locked "${target[@]}" "${pkgs[@]}" \
         --features "$(IFS=,; echo "${feats[*]}")" "$@"
 }
 
@@ -57,10 +66,18 @@ install_prerequisites() {
         "$PY" -m pip install -q --disable-pip-version-check -r tests/requirements.txt
         cp tests/requirements.txt "$VENV/.requirements.installed"
     fi
+    # The build tools from PyPI, prebuilt wheels (about 20 s): cargo-zigbuild and ziglang (GLIBC
+    # 2.17 linking), maturin (the wheel). Pinned in tools/build-requirements.txt.
+    if ! cmp -s tools/build-requirements.txt "$VENV/.build-requirements.installed" \
+        || [[ ! -x $VENV/bin/cargo-zigbuild || ! -x $VENV/bin/maturin ]]; then
+        log "installing the build tools (tools/build-requirements.txt)"
+        "$PY" -m pip install -q --disable-pip-version-check -r tools/build-requirements.txt
+        cp tools/build-requirements.txt "$VENV/.build-requirements.installed"
+    fi
 }
 
 build() {
-    log "building FMUs (release, exported fmi2* symbols, in target/fmu)"
+    log "building FMUs (release, exported fmi2* symbols, GLIBC 2.17, in target/fmu/$ZIG_TRIPLE)"
     fmu_cargo build
     log "building the master (release)"
     cargo build --release --locked -p crashsim
@@ -91,8 +108,11 @@ package() {
         rm -rf "$stage"
         mkdir -p "$stage/binaries/linux64" "$stage/documentation"
         cp "fmu-$id/modelDescription.xml" "$stage/modelDescription.xml"
-        cp "target/fmu/release/lib$id.so" "$stage/binaries/linux64/$id.so"
+        cp "target/fmu/$ZIG_TRIPLE/release/lib$id.so" "$stage/binaries/linux64/$id.so"
         cp "fmu-$id/variables.md" "$stage/documentation/variables.md"
+        # documentation/index.html (FMI 2.0 section 2.3), from the variable table and the READMEs.
+        cargo run --release --locked -q -p "fmu-$id" --example "$id-artefacts" -- \
+            --documentation "$stage/documentation" >/dev/null
         cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
         zip_folder "$stage" "$ROOT/dist/$id.fmu"
         echo "packaged dist/$id.fmu"
@@ -118,17 +138,18 @@ PYEOF
 }
 
 # package_fixture PKG ID EXAMPLE: builds the fixture crate PKG (lib ID) with its `export`
-# feature in target/fmu, writes its modelDescription.xml with its EXAMPLE binary
+# feature in target/fmu (GLIBC 2.17, like the FMUs), writes its modelDescription.xml with its EXAMPLE binary
 # (fmi2cs::xml::model_description), packages dist/fixtures/ID.fmu like package() does, validates.
 package_fixture() {
     local pkg=$1 id=$2 example=$3
     local stage="target/fmu-stage/fixtures/$id"
-    CARGO_TARGET_DIR="$ROOT/target/fmu" cargo build --release --locked -p "$pkg" --features "$pkg/export"
+    CARGO_TARGET_DIR="$ROOT/target/fmu" cargo zigbuild --release --locked --target "$ZIG_TARGET" \
+        -p "$pkg" --features "$pkg/export"
     rm -rf "$stage"
     mkdir -p "$stage/binaries/linux64" "$stage/documentation" dist/fixtures
-    CARGO_TARGET_DIR="$ROOT/target/fmu" cargo run --release --locked -q -p "$pkg" \
-        --features "$pkg/export" --example "$example" -- "$stage/modelDescription.xml"
-    cp "target/fmu/release/lib$id.so" "$stage/binaries/linux64/$id.so"
+    CARGO_TARGET_DIR="$ROOT/target/fmu" cargo-zigbuild run --release --locked -q --target "$ZIG_TARGET" \
+        -p "$pkg" --features "$pkg/export" --example "$example" -- "$stage/modelDescription.xml"
+    cp "target/fmu/$ZIG_TRIPLE/release/lib$id.so" "$stage/binaries/linux64/$id.so"
     cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
     zip_folder "$stage" "$ROOT/dist/fixtures/$id.fmu"
     echo "packaged dist/fixtures/$id.fmu"
@@ -153,7 +174,20 @@ validate() {
     "$PY" -c "from fmpy.ssp.ssd import read_ssd; s = read_ssd('dist/crash.ssp'); print('dist/crash.ssp:', len(s.system.elements), 'components,', len(s.system.connections), 'connections')"
 }
 
+# Headless Chromium for the test that renders each FMU's documentation/index.html (Debian package
+# chromium: about 2 minutes to install on a fresh machine; only for `./build.sh test`).
+install_test_prerequisites() {
+    if ! command -v chromium >/dev/null; then
+        log "installing Debian package chromium (headless rendering test of documentation/index.html)"
+        local sudo=""
+        [[ $(id -u) -ne 0 ]] && sudo="sudo"
+        $sudo apt-get update -qq
+        DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq chromium >/dev/null
+    fi
+}
+
 run_tests() {
+    install_test_prerequisites
     log "cargo fmt --check"
     cargo fmt --all -- --check
     log "cargo clippy"

@@ -1,7 +1,7 @@
 //! Hostile-caller and conformance tests of the packaged FMUs.
 //!
 //! This crate is a tiny FMI 2.0 Co-Simulation *importer*: it `dlopen`s each packaged shared
-//! library (`target/fmu/release/lib<id>.so`, the file that `./build.sh` copies into
+//! library (`target/fmu/x86_64-unknown-linux-gnu/release/lib<id>.so`, the file that `./build.sh` copies into
 //! `dist/<id>.fmu` as `binaries/linux64/<id>.so`) with `libloading`, resolves all 34 `fmi2*`
 //! functions by name, reads the GUID, the DefaultExperiment and the variables from
 //! `fmu-<id>/modelDescription.xml`, and drives instances through raw C calls, so that the tests can
@@ -398,11 +398,14 @@ pub fn workspace_root() -> PathBuf {
         .to_path_buf()
 }
 
-/// The shared library of FMU `id`: `target/fmu/release/lib<id>.so`, or else the one inside
-/// `dist/<id>.fmu` (extracted with `unzip`).
+/// The shared library of FMU `id`: `target/fmu/x86_64-unknown-linux-gnu/release/lib<id>.so`
+/// (build.sh links it for GLIBC 2.17 with cargo-zigbuild), or else the one inside `dist/<id>.fmu`
+/// (extracted with `unzip`).
 pub fn library_path(id: &str) -> PathBuf {
     let root = workspace_root();
-    let so = root.join(format!("target/fmu/release/lib{id}.so"));
+    let so = root.join(format!(
+        "target/fmu/x86_64-unknown-linux-gnu/release/lib{id}.so"
+    ));
     if so.is_file() {
         return so;
     }

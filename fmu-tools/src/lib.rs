@@ -8,9 +8,13 @@
 //! only checks them, and `cargo test` runs the check. `cargo run -p fmu-tools --bin
 //! gen-model-descriptions` does that for every FMU of [`list`] and for the study's SSP system.
 //!
+//! `-- --documentation DIR` writes the FMU's `DIR/index.html` instead ([`documentation`]: the
+//! page packaged as the FMU's `documentation/index.html`).
+//!
 //! Nothing here depends on a particular FMU: [`list`] reads the FMU list, [`ssp`] writes SSP
 //! documents for any components, and `new-fmu` scaffolds a new FMU crate.
 
+pub mod documentation;
 pub mod list;
 pub mod scaffold;
 pub mod ssp;
@@ -211,7 +215,9 @@ pub fn assert_not_stale(root: &Path, artefacts: &[Artefact]) {
 
 /// The whole of an FMU crate's `examples/<id>-artefacts.rs`:
 /// `fmu_tools::generator!(my_fmu::MyFmu);` gives a `main` that writes (or with `-- --check`
-/// checks) the FMU's generated files, and a test that they are not stale (with `test = true` on
+/// checks) the FMU's generated files (or with `-- --documentation DIR` writes its
+/// `DIR/index.html`), a test that its documentation page names every variable, and a test
+/// that they are not stale (with `test = true` on
 /// the example in Cargo.toml, `cargo test` runs it).
 #[macro_export]
 macro_rules! generator {
@@ -223,13 +229,20 @@ macro_rules! generator {
 
         fn main() {
             let root = root();
-            $crate::generator_main(&root, &$crate::artefacts_of::<$model>(&root));
+            if !$crate::documentation::main_if_asked::<$model>(&root) {
+                $crate::generator_main(&root, &$crate::artefacts_of::<$model>(&root));
+            }
         }
 
         #[test]
         fn generated_files_are_not_stale() {
             let root = root();
             $crate::assert_not_stale(&root, &$crate::artefacts_of::<$model>(&root));
+        }
+
+        #[test]
+        fn documentation_page_lists_every_variable() {
+            $crate::documentation::assert_complete::<$model>(&root());
         }
     };
 }
