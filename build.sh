@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The project's entry point. Installs what is missing (idempotently), builds, packages, tests.
 #
-#   ./build.sh          install prerequisites, build the FMUs in release mode, package dist/*.fmu,
-#                       validate each with fmpy
+#   ./build.sh          install prerequisites, build the FMUs in release mode (GLIBC 2.17),
+#                       package dist/*.fmu, validate each with fmpy, write the cross-check
+#                       references dist/<id>_ref.csv, ... and build the wheel dist/crashsim_fmpy-*.whl
 #   ./build.sh test     all of the above, then every test: cargo fmt/clippy/test and the fmpy tests
 #   ./build.sh run      all of the above, then the paper's study: results/*.csv, summary.json,
 #                       summary.md and the figures in results/figures/
@@ -186,6 +187,34 @@ install_test_prerequisites() {
     fi
 }
 
+references() {
+    # FMI cross-check references beside each FMU: dist/<id>_ref.csv, <id>_ref.opt, <id>_in.csv
+    # (python/crashsim_fmpy/crosscheck.py: inputs from one co-simulation of dist/crash.ssp, each
+    # FMU then alone in FMPy).
+    log "cross-check references (dist/<id>_ref.csv, _ref.opt, _in.csv)"
+    local fmus=()
+    for id in "${FMUS[@]}"; do fmus+=("dist/$id.fmu"); done
+    PYTHONPATH="$ROOT/python" "$PY" -m crashsim_fmpy.crosscheck make --ssp dist/crash.ssp --out dist "${fmus[@]}"
+}
+
+wheel() {
+    # dist/crashsim_fmpy-<version>-py3-none-manylinux_2_17_x86_64.whl (python/pyproject.toml):
+    # the fmpy master with the FMUs, the SSP, the scenarios and the references inside, and the
+    # Rust crashsim (linked for GLIBC 2.17 by maturin with zig) as a command.
+    log "the Python package: dist/crashsim_fmpy-*.whl (maturin; crashsim for GLIBC 2.17)"
+    local data=python/crashsim_fmpy/data
+    rm -rf "$data"
+    mkdir -p "$data"
+    for id in "${FMUS[@]}"; do
+        cp "dist/$id.fmu" "dist/${id}_ref.csv" "dist/${id}_ref.opt" "$data/"
+        [[ -f dist/${id}_in.csv ]] && cp "dist/${id}_in.csv" "$data/"
+    done
+    cp dist/crash.ssp "$data/"
+    target/release/crashsim scenarios > "$data/scenarios.json"
+    rm -f dist/crashsim_fmpy-*.whl
+    (cd python && maturin build --release --locked --zig --compatibility manylinux2014 --out "$ROOT/dist")
+}
+
 run_tests() {
     install_test_prerequisites
     log "cargo fmt --check"
@@ -205,6 +234,8 @@ package
 package_ssp
 package_fixtures
 validate
+references
+wheel
 case "${1:-build}" in
     build) ;;
     test) run_tests ;;

@@ -5,7 +5,8 @@ shows nothing changed outside ``fmu-probe/`` but one line of ``fmus.txt`` and ``
 
 Cost: about 3 to 5 minutes on two busy cores (the longest test after the valgrind run) and
 ~1.7 GB of temporary disk, removed afterwards. To keep it at that, the clone's ``target/`` starts as a copy
-(``cp --reflink=auto``, a few seconds) of this checkout's ``target/release`` and ``target/fmu``,
+(``cp --reflink=auto``, a few seconds) of this checkout's ``target/release``, ``target/fmu`` and
+``target/x86_64-unknown-linux-gnu`` (the GLIBC 2.17 crashsim of the wheel),
 so that only the workspace's own crates are compiled again, and ``build.sh`` uses this
 checkout's venv (``VENV``). For the same reason the scaffolder runs with ``--release`` like every
 cargo command of build.sh (the command is otherwise the one the README gives).
@@ -43,7 +44,7 @@ def check_new_fmu_in_a_clone(repo: Path) -> None:
     env = {k: v for k, v in os.environ.items() if k != "CARGO_TARGET_DIR"}
     env["VENV"] = str(VENV)
     subprocess.run(["git", "clone", "-q", str(ROOT), str(repo)], check=True)
-    for sub in ("release", "fmu"):
+    for sub in ("release", "fmu", "x86_64-unknown-linux-gnu"):  # the last: crashsim for the wheel
         if (ROOT / "target" / sub).is_dir():
             (repo / "target").mkdir(exist_ok=True)
             subprocess.run(["cp", "-a", "--reflink=auto", str(ROOT / "target" / sub), str(repo / "target" / sub)],

@@ -1,9 +1,9 @@
 """The shipped binaries load on older Linux and the FMUs stay small (issue 15):
 
 - every shared library in ``dist/`` (the ``binaries/linux64/*.so`` inside each ``.fmu``, also
-  those inside ``dist/crash.ssp`` and ``dist/fixtures/``) needs no GLIBC symbol version above
-  2.17 (``objdump -T``: RHEL/CentOS 7 and later, the manylinux2014 baseline), and carries no
-  debug info;
+  those inside ``dist/crash.ssp``, ``dist/fixtures/`` and the wheel) and the ``crashsim`` of the
+  wheel need no GLIBC symbol version above 2.17 (``objdump -T``: RHEL/CentOS 7 and later, the
+  manylinux2014 baseline), and carry no debug info;
 - every ``.fmu`` in ``dist/`` is at most 600 KB;
 - every FMU carries ``documentation/index.html``, a well-formed HTML page naming each of its
   variables, that headless Chromium renders to a screenshot that is not blank.
@@ -40,18 +40,18 @@ def fmu_files() -> list[Path]:
 
 
 def libraries() -> list[tuple[str, bytes]]:
-    """(where, bytes) of every shared library in dist/: inside each FMU, and inside the FMUs
-    of each SSP."""
+    """(where, bytes) of every shared library in dist/ (inside each FMU, inside the FMUs of each
+    SSP and of the wheel) and of the crashsim executable in the wheel."""
     out = []
 
     def scan(label: str, z: zipfile.ZipFile):
         for name in z.namelist():
-            if name.endswith(".so"):
+            if name.endswith(".so") or re.search(r"\.data/scripts/crashsim$", name):
                 out.append((f"{label}!{name}", z.read(name)))
             elif name.endswith(".fmu"):
                 scan(f"{label}!{name}", zipfile.ZipFile(io.BytesIO(z.read(name))))
 
-    for f in fmu_files() + sorted(DIST.glob("*.ssp")):
+    for f in fmu_files() + sorted(DIST.glob("*.ssp")) + sorted(DIST.glob("*.whl")):
         scan(str(f.relative_to(ROOT)), zipfile.ZipFile(f))
     for f in sorted(DIST.rglob("*.so")):
         out.append((str(f.relative_to(ROOT)), f.read_bytes()))
@@ -73,6 +73,7 @@ def test_every_shared_library_needs_at_most_glibc_2_17_and_has_no_debug_info():
     ids = listed_fmus()
     for i in ids:
         assert any(w.endswith(f"binaries/linux64/{i}.so") for w, _ in libs), f"{i}.so not found in dist/"
+    assert any(w.endswith("/scripts/crashsim") for w, _ in libs), "no crashsim in the wheel of dist/"
     tmp = Path(tempfile.mkdtemp(prefix="test-portable-"))
     try:
         for k, (where, blob) in enumerate(libs):
@@ -95,8 +96,9 @@ def test_every_shared_library_needs_at_most_glibc_2_17_and_has_no_debug_info():
                                       check=True).stdout
             debug = sorted(set(re.findall(r"\.debug_[a-z_]+", sections)))
             assert not debug, f"{where} carries debug info: {debug}"
-            exported = {line.split()[-1] for line in dyn.splitlines() if " .text" in line}
-            assert "fmi2DoStep" in exported, f"{where}: fmi2DoStep is not exported (stripped too much?)"
+            if where.endswith(".so"):
+                exported = {line.split()[-1] for line in dyn.splitlines() if " .text" in line}
+                assert "fmi2DoStep" in exported, f"{where}: fmi2DoStep is not exported (stripped too much?)"
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 

@@ -11,7 +11,8 @@ Beside each FMU ``<id>.fmu`` (in ``dist/`` and in the installed package) lie
 The inputs come from one co-simulation of the study's system (``crash.ssp``) with the
 controller in case 2 (ABS) and the barrier ``barrier_distance`` = 10 m ahead, so the
 controller's and the occupant's inputs go through braking and the crash; each FMU then runs
-alone, with its default parameters (the cross-check rules set none), on its inputs.
+alone, with its default parameters (the cross-check rules set none), on its inputs. An input
+the system does not feed (an FMU that is not part of it) holds its start value.
 
 ``crashsim-fmpy-crosscheck`` (``python -m crashsim_fmpy.crosscheck``) simulates every installed
 FMU (or the ``.fmu`` files given) with FMPy and compares with the references beside it: the
@@ -202,10 +203,17 @@ def make(ssp: Path, out: Path, fmus: list[Path]) -> None:
         write_opt(out / f"{ident}_ref.opt", opts)
         in_csv = None
         if inputs:
-            have = signals.get(ident, {})
+            have = dict(signals.get(ident, {}))
             missing = [n for n in inputs if n not in have]
             if missing:
-                raise ValueError(f"{fmu}: the system {ssp} connects no output to the inputs {missing}")
+                # An FMU that is not in the system (or an input left open there): its start value.
+                from fmpy import read_model_description
+
+                md = read_model_description(str(fmu), validate=False)
+                start = {v.name: float(v.start) if v.start is not None else 0.0 for v in md.modelVariables}
+                for n in missing:
+                    have[n] = np.full(rows.shape[0], start[n])
+                print(f"{ident}: inputs not connected in {ssp}, held at their start values: {missing}")
             in_csv = out / f"{ident}_in.csv"
             write_csv(in_csv, ["time"] + inputs, [rows[:, 0]] + [have[n] for n in inputs])
         names, sim = simulate(Path(fmu), opts, in_csv)

@@ -147,7 +147,7 @@ def search_initial_speed(scenario: dict, precrash) -> dict:
 def run_scenario(system: System, scenario: dict, out_dir: Path) -> dict:
     """Resolves and runs one scenario; writes ``out_dir/<id>.csv``; its summary entry."""
     h = scenario["communication_step"]
-    cols = system.columns()
+    cols = ["time"] + system.columns()  # the columns of run()'s rows
     cv = cols.index("vehicle.v")
     cu = cols.index("vehicle.rail_tip_travel_upper")
     cl = cols.index("vehicle.rail_tip_travel_lower")
