@@ -138,10 +138,12 @@ package_fixture() {
 package_fixtures() {
     # Test fixtures (not part of the product): a second, differently written controller FMU
     # (tests/test_swap_controller.py), and a variant of it without suspension_force_rear that the
-    # master must refuse. Built one crate at a time so that neither links the other's exports.
-    log "test fixtures: dist/fixtures/pi_controller.fmu, pi_controller_broken.fmu"
+    # master must refuse, and one whose fmi2DoStep dereferences NULL in case 3 (crashsim/tests/
+    # isolation.rs). Built one crate at a time so that none links another's exports.
+    log "test fixtures: dist/fixtures/pi_controller.fmu, pi_controller_broken.fmu, pi_controller_segv.fmu"
     package_fixture fixture-pi-controller pi_controller write-md
     package_fixture fixture-pi-controller-broken pi_controller_broken write-md-broken
+    package_fixture fixture-pi-controller-segv pi_controller_segv write-md-segv
 }
 
 validate() {

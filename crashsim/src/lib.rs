@@ -4,9 +4,12 @@
 //! an SSP 1.0 System Structure Description, checks every connection, steps the FMUs with a fixed
 //! communication step in a documented Gauss-Seidel order and streams the results to CSV.
 
+pub mod batch;
 pub mod cosim;
 pub mod fmu;
+pub mod isolate;
 pub mod logging;
+pub mod outdir;
 pub mod plan;
 pub mod scenario;
 pub mod ssd;

@@ -3,9 +3,8 @@
 use crashsim::cosim::Plan;
 use crashsim::scenario::{self, Scenario};
 use crashsim::ssd::System;
-use crashsim::study::{self, Outcome};
 use crashsim::Error;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 const USAGE: &str = "usage:
   crashsim study [--ssp FILE] [--out DIR] [--scenario FILE.json ...] [--only ID,ID] [--controller FMU] [--step H] [--jobs N]
@@ -114,56 +113,20 @@ fn scenarios(args: &Args) -> Result<Vec<Scenario>, Error> {
 
 fn study(args: &Args) -> Result<(), Error> {
     let list = scenarios(args)?;
-    let (_system, plan) = load(args)?;
-    std::fs::create_dir_all(&args.out)?;
-    let out: &Path = &args.out;
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let results: std::sync::Mutex<Vec<Option<Result<Outcome, Error>>>> =
-        std::sync::Mutex::new((0..list.len()).map(|_| None).collect());
-    std::thread::scope(|s| {
-        for _ in 0..args.jobs.min(list.len()).max(1) {
-            s.spawn(|| loop {
-                let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-                let Some(sc) = list.get(i) else { break };
-                let t0 = std::time::Instant::now();
-                let r = study::run_scenario(&plan, sc, Some(&out.join(format!("{}.csv", sc.id))), args.step);
-                if let Ok(o) = &r {
-                    eprintln!(
-                        "{}: v0 = {:.6} m/s, impact {:.6} m/s, max crush {:.4} m, residual {:.1e} ({:.1} s)",
-                        sc.id,
-                        o.resolved.v0,
-                        o.resolved.impact_speed,
-                        o.peaks[0].1.value,
-                        o.energy_residual,
-                        t0.elapsed().as_secs_f64()
-                    );
-                }
-                results.lock().expect("results")[i] = Some(r);
-            });
-        }
-    });
-    let mut outcomes = Vec::new();
-    for r in results.into_inner().expect("results").into_iter().flatten() {
-        outcomes.push(r?);
-    }
-    for o in &outcomes {
-        std::fs::write(
-            out.join(format!("{}.ssv", o.scenario.id)),
-            study::resolved_ssv(o),
-        )?;
-    }
-    let json = serde_json::to_string_pretty(&study::summary_json(&outcomes)).expect("json");
-    std::fs::write(out.join("summary.json"), json + "\n")?;
-    std::fs::write(out.join("summary.md"), study::summary_markdown(&outcomes))?;
-    println!("{}", study::summary_markdown(&outcomes));
-    println!(
-        "wrote {}/summary.json, summary.md and one CSV per scenario",
-        out.display()
-    );
-    Ok(())
+    let opts = crashsim::batch::Options {
+        ssp: &args.ssp,
+        controller: args.controller.as_deref(),
+        out: &args.out,
+        step: args.step,
+        jobs: args.jobs,
+    };
+    crashsim::batch::run(&opts, &list, || load(args))
 }
 
 fn main() {
+    if let Some(code) = crashsim::isolate::child_main_if_asked() {
+        std::process::exit(code);
+    }
     crashsim::logging::init();
     let result = parse().and_then(|args| match args.command.as_str() {
         "study" => study(&args),

@@ -368,6 +368,21 @@ pub fn run_scenario(
     csv: Option<&Path>,
     step_override: Option<f64>,
 ) -> Result<Outcome, Error> {
+    run_scenario_through(plan, scenario, csv, step_override, &mut |o, s, sink| {
+        cosim::run(plan, o, s, sink)
+    })
+}
+
+/// [`run_scenario`] with the runs made by `run` (the study's child processes pass
+/// [`cosim::run_units`] over FMU instances that record each FMI call, see
+/// [`crate::isolate`]).
+pub fn run_scenario_through(
+    plan: &Plan,
+    scenario: &Scenario,
+    csv: Option<&Path>,
+    step_override: Option<f64>,
+    run: &mut Runner,
+) -> Result<Outcome, Error> {
     scenario.validate()?;
     let mut scenario = scenario.clone();
     if let Some(h) = step_override {
@@ -375,18 +390,13 @@ pub fn run_scenario(
     }
     // The CSV file is created with the full run's first row (after the search).
     let mut writer: Option<CsvWriter> = None;
-    let outcome = run_scenario_with(
-        plan,
-        &scenario,
-        &mut |o, s, sink| cosim::run(plan, o, s, sink),
-        &mut |t, row| {
-            let Some(p) = csv else { return Ok(()) };
-            if writer.is_none() {
-                writer = Some(CsvWriter::create(p, plan)?);
-            }
-            writer.as_mut().expect("just created").row(t, row)
-        },
-    )?;
+    let outcome = run_scenario_with(plan, &scenario, run, &mut |t, row| {
+        let Some(p) = csv else { return Ok(()) };
+        if writer.is_none() {
+            writer = Some(CsvWriter::create(p, plan)?);
+        }
+        writer.as_mut().expect("just created").row(t, row)
+    })?;
     if let Some(w) = writer {
         w.finish()?;
     }

@@ -1,0 +1,724 @@
+//! Each scenario of a study in a child process of its own, so that an FMU that crashes (a
+//! SIGSEGV in a third-party binary) fails its scenario only.
+//!
+//! The study ([`crate::batch`]) re-executes the `crashsim` binary with the hidden command
+//! [`CHILD_COMMAND`] and a job file ([`Job`]: the system, the scenario, where to write). The
+//! child loads the system, runs the scenario with [`crate::study::run_scenario_through`] (the
+//! same code, the same FMI calls in the same order as in-process: the results are
+//! bit-identical) and writes a report: the outcome, every `f64` as its bits, or the error.
+//!
+//! Before each FMI call, the child records the component, the call and the simulation time in
+//! a small file it maps shared ([`trace`]); the parent reads it when a child dies by a signal
+//! or exits without a report, and names the component, the last FMI call and the time.
+//!
+//! A child is in a process group of its own (a Ctrl-C at the terminal reaches the parent only,
+//! which stops the children and cleans up), dies with its parent (`PR_SET_PDEATHSIG`), writes no
+//! core file, and unpacks its FMUs under the study's staging folder (`TMPDIR`).
+
+use crate::cosim::{self, Plan};
+use crate::fmu::Instance;
+use crate::scenario::Scenario;
+use crate::ssd::System;
+use crate::study::{self, Outcome, Peak, Resolved, PEAKS};
+use crate::unit::Unit;
+use crate::Error;
+use serde::{Deserialize, Serialize};
+use std::os::fd::AsFd;
+use std::os::unix::process::{CommandExt, ExitStatusExt};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+
+/// The hidden command that runs one job in a child process: `crashsim __run-scenario JOB.json`.
+pub const CHILD_COMMAND: &str = "__run-scenario";
+
+/// What a child runs.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Job {
+    /// The parent's pid: the child stops at once if its parent is gone.
+    pub parent_pid: u32,
+    pub ssp: PathBuf,
+    pub controller: Option<PathBuf>,
+    pub scenario: Scenario,
+    pub step: Option<f64>,
+    pub csv: PathBuf,
+    /// Where the child writes its [`Report`].
+    pub report: PathBuf,
+    /// The child's call record ([`trace`]).
+    pub trace: PathBuf,
+}
+
+/// An [`Outcome`] with every `f64` as its bits (JSON has no NaN or infinities; bits also make
+/// the round trip exact by construction).
+#[derive(Debug, Serialize, Deserialize)]
+struct WireOutcome {
+    scenario: Scenario,
+    v0: u64,
+    barrier_distance: u64,
+    impact_speed: u64,
+    iterations: u32,
+    /// (value, time) in [`PEAKS`] order.
+    peaks: Vec<(u64, u64)>,
+    energy_residual: u64,
+    rebound_speed: u64,
+}
+
+impl WireOutcome {
+    fn of(o: &Outcome) -> WireOutcome {
+        WireOutcome {
+            scenario: o.scenario.clone(),
+            v0: o.resolved.v0.to_bits(),
+            barrier_distance: o.resolved.barrier_distance.to_bits(),
+            impact_speed: o.resolved.impact_speed.to_bits(),
+            iterations: o.resolved.iterations,
+            peaks: o
+                .peaks
+                .iter()
+                .map(|(_, p)| (p.value.to_bits(), p.time.to_bits()))
+                .collect(),
+            energy_residual: o.energy_residual.to_bits(),
+            rebound_speed: o.rebound_speed.to_bits(),
+        }
+    }
+
+    fn outcome(self) -> Result<Outcome, String> {
+        if self.peaks.len() != PEAKS.len() {
+            return Err(format!(
+                "the report has {} peaks, not {}",
+                self.peaks.len(),
+                PEAKS.len()
+            ));
+        }
+        Ok(Outcome {
+            scenario: self.scenario,
+            resolved: Resolved {
+                v0: f64::from_bits(self.v0),
+                barrier_distance: f64::from_bits(self.barrier_distance),
+                impact_speed: f64::from_bits(self.impact_speed),
+                iterations: self.iterations,
+            },
+            peaks: PEAKS
+                .iter()
+                .zip(self.peaks)
+                .map(|(q, (v, t))| {
+                    (
+                        q.key,
+                        Peak {
+                            value: f64::from_bits(v),
+                            time: f64::from_bits(t),
+                        },
+                    )
+                })
+                .collect(),
+            energy_residual: f64::from_bits(self.energy_residual),
+            rebound_speed: f64::from_bits(self.rebound_speed),
+        })
+    }
+}
+
+/// What a child reports.
+#[derive(Debug, Serialize, Deserialize)]
+enum Report {
+    Done(WireOutcome),
+    Failed(String),
+}
+
+/// The FMI calls the record names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u64)]
+pub enum Call {
+    /// Loading the system and its FMUs (before any instance).
+    Load = 1,
+    Instantiate,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetRealInputDerivatives,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    DoStep,
+    Terminate,
+    FreeInstance,
+}
+
+impl Call {
+    const ALL: [Call; 15] = [
+        Call::Load,
+        Call::Instantiate,
+        Call::SetupExperiment,
+        Call::EnterInitializationMode,
+        Call::ExitInitializationMode,
+        Call::SetReal,
+        Call::SetInteger,
+        Call::SetBoolean,
+        Call::SetRealInputDerivatives,
+        Call::GetReal,
+        Call::GetInteger,
+        Call::GetBoolean,
+        Call::DoStep,
+        Call::Terminate,
+        Call::FreeInstance,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Call::Load => "loading the system",
+            Call::Instantiate => "fmi2Instantiate",
+            Call::SetupExperiment => "fmi2SetupExperiment",
+            Call::EnterInitializationMode => "fmi2EnterInitializationMode",
+            Call::ExitInitializationMode => "fmi2ExitInitializationMode",
+            Call::SetReal => "fmi2SetReal",
+            Call::SetInteger => "fmi2SetInteger",
+            Call::SetBoolean => "fmi2SetBoolean",
+            Call::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            Call::GetReal => "fmi2GetReal",
+            Call::GetInteger => "fmi2GetInteger",
+            Call::GetBoolean => "fmi2GetBoolean",
+            Call::DoStep => "fmi2DoStep",
+            Call::Terminate => "fmi2Terminate",
+            Call::FreeInstance => "fmi2FreeInstance",
+        }
+    }
+
+    fn from_code(c: u64) -> Option<Call> {
+        Call::ALL.iter().copied().find(|k| *k as u64 == c)
+    }
+}
+
+/// The record of the last FMI call of a child: four `u64` words in a file mapped shared, so
+/// that they survive the child's death by any signal. Word 0 is [`trace::MAGIC`], word 1 the
+/// component index ([`trace::NO_COMPONENT`] while loading), word 2 the [`Call`] code with
+/// [`trace::RETURNED`] set once the call has returned, word 3 the simulation time's bits.
+pub mod trace {
+    use super::Call;
+    use crate::Error;
+    use std::os::unix::io::AsRawFd;
+    use std::path::Path;
+    use std::sync::atomic::{AtomicPtr, AtomicU64, Ordering};
+
+    pub const MAGIC: u64 = 0x6372_6173_6874_7231; // "crashtr1"
+    pub const NO_COMPONENT: u64 = u64::MAX;
+    pub const RETURNED: u64 = 1 << 63;
+    const LEN: usize = 4096;
+
+    static WORDS: AtomicPtr<AtomicU64> = AtomicPtr::new(std::ptr::null_mut());
+
+    fn words() -> Option<&'static [AtomicU64; 4]> {
+        let p = WORDS.load(Ordering::Relaxed);
+        // SAFETY: set once by `open` to a mapping of LEN bytes that is never unmapped.
+        (!p.is_null()).then(|| unsafe { &*(p as *const [AtomicU64; 4]) })
+    }
+
+    /// Creates the record file (zeroed) for a child.
+    pub fn create(path: &Path) -> Result<(), Error> {
+        std::fs::write(path, vec![0u8; LEN])
+            .map_err(|e| Error::new(format!("{}: {e}", path.display())))
+    }
+
+    /// Maps the record file into this process (the child), for the rest of its life.
+    pub fn open(path: &Path) -> Result<(), Error> {
+        let f = std::fs::OpenOptions::new()
+            .read(true)
+            .write(true)
+            .open(path)
+            .map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
+        // SAFETY: a shared mapping of LEN bytes of a file of that size; it is never unmapped
+        // and only accessed through atomics.
+        let p = unsafe {
+            libc::mmap(
+                std::ptr::null_mut(),
+                LEN,
+                libc::PROT_READ | libc::PROT_WRITE,
+                libc::MAP_SHARED,
+                f.as_raw_fd(),
+                0,
+            )
+        };
+        if p == libc::MAP_FAILED {
+            return Err(Error::new(format!(
+                "{}: mmap: {}",
+                path.display(),
+                std::io::Error::last_os_error()
+            )));
+        }
+        WORDS.store(p as *mut AtomicU64, Ordering::Relaxed);
+        let w = words().expect("just mapped");
+        w[0].store(MAGIC, Ordering::Relaxed);
+        w[1].store(NO_COMPONENT, Ordering::Relaxed);
+        w[2].store(Call::Load as u64, Ordering::Relaxed);
+        Ok(())
+    }
+
+    /// Before a call: component `i` makes `call` at simulation time `t`.
+    pub fn enter(i: u64, call: Call, t: f64) {
+        if let Some(w) = words() {
+            w[1].store(i, Ordering::Relaxed);
+            w[3].store(t.to_bits(), Ordering::Relaxed);
+            w[2].store(call as u64, Ordering::Relaxed);
+        }
+    }
+
+    /// After the call has returned.
+    pub fn leave() {
+        if let Some(w) = words() {
+            w[2].fetch_or(RETURNED, Ordering::Relaxed);
+        }
+    }
+
+    /// The record as the parent reads it: (component, call, returned, time), if any.
+    pub fn read(path: &Path) -> Option<(Option<usize>, Call, bool, f64)> {
+        let b = std::fs::read(path).ok()?;
+        let word = |k: usize| {
+            Some(u64::from_ne_bytes(
+                b.get(8 * k..8 * k + 8)?.try_into().ok()?,
+            ))
+        };
+        if word(0)? != MAGIC {
+            return None;
+        }
+        let comp = word(1)?;
+        let call = word(2)?;
+        Some((
+            (comp != NO_COMPONENT).then_some(comp as usize),
+            Call::from_code(call & !RETURNED)?,
+            call & RETURNED != 0,
+            f64::from_bits(word(3)?),
+        ))
+    }
+}
+
+/// An FMU instance whose calls are recorded ([`trace`]); errors of calls other than
+/// `fmi2DoStep` (which the algorithm dates itself) get the simulation time.
+struct Traced<'p> {
+    inner: std::mem::ManuallyDrop<Instance<'p>>,
+    index: u64,
+    /// The instance's simulation time: the start, then the end of each step done.
+    time: f64,
+}
+
+impl<'p> Traced<'p> {
+    fn new(plan: &'p Plan, i: usize) -> Result<Traced<'p>, Error> {
+        trace::enter(i as u64, Call::Instantiate, 0.0);
+        let inner = Instance::new(&plan.fmus[i], &plan.names[i], false)?;
+        trace::leave();
+        Ok(Traced {
+            inner: std::mem::ManuallyDrop::new(inner),
+            index: i as u64,
+            time: 0.0,
+        })
+    }
+
+    fn call<R>(
+        &mut self,
+        call: Call,
+        f: impl FnOnce(&mut Instance<'p>) -> Result<R, Error>,
+    ) -> Result<R, Error> {
+        let t = self.time;
+        trace::enter(self.index, call, t);
+        let r = f(&mut self.inner);
+        trace::leave();
+        r.map_err(|e| Error::new(format!("at t = {t}: {e}")))
+    }
+}
+
+impl Drop for Traced<'_> {
+    fn drop(&mut self) {
+        trace::enter(self.index, Call::FreeInstance, self.time);
+        // SAFETY: dropped exactly once, here.
+        unsafe { std::mem::ManuallyDrop::drop(&mut self.inner) };
+        trace::leave();
+    }
+}
+
+impl Unit for Traced<'_> {
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
+        self.time = start;
+        self.call(Call::SetupExperiment, |u| u.setup_experiment(start, stop))
+    }
+    fn enter_initialization_mode(&mut self) -> Result<(), Error> {
+        self.call(Call::EnterInitializationMode, |u| {
+            u.enter_initialization_mode()
+        })
+    }
+    fn exit_initialization_mode(&mut self) -> Result<(), Error> {
+        self.call(Call::ExitInitializationMode, |u| {
+            u.exit_initialization_mode()
+        })
+    }
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
+        self.call(Call::SetReal, |u| u.set_real(vrs, values))
+    }
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
+        self.call(Call::SetInteger, |u| u.set_integer(vrs, values))
+    }
+    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
+        self.call(Call::SetBoolean, |u| u.set_boolean(vrs, values))
+    }
+    fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), Error> {
+        self.call(Call::SetRealInputDerivatives, |u| {
+            u.set_real_input_derivatives(vrs, orders, values)
+        })
+    }
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
+        self.call(Call::GetReal, |u| u.get_real(vrs, values))
+    }
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
+        self.call(Call::GetInteger, |u| u.get_integer(vrs, values))
+    }
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
+        self.call(Call::GetBoolean, |u| u.get_boolean(vrs, values))
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
+        trace::enter(self.index, Call::DoStep, t);
+        // The algorithm prefixes a failed step with its time.
+        let r = Unit::do_step(&mut *self.inner, t, h);
+        trace::leave();
+        if r.is_ok() {
+            self.time = t + h;
+        }
+        r
+    }
+    fn terminate(&mut self) -> Result<(), Error> {
+        self.call(Call::Terminate, |u| u.terminate())
+    }
+}
+
+/// Settings of the process a child runs in: it dies with its parent and writes no core file.
+fn prepare_child(parent_pid: u32) -> Result<(), Error> {
+    // SAFETY: plain syscalls with valid arguments.
+    unsafe {
+        if libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL as libc::c_ulong) != 0 {
+            return Err(Error::new(format!(
+                "prctl(PR_SET_PDEATHSIG): {}",
+                std::io::Error::last_os_error()
+            )));
+        }
+        let none = libc::rlimit {
+            rlim_cur: 0,
+            rlim_max: 0,
+        };
+        libc::setrlimit(libc::RLIMIT_CORE, &none);
+        // The parent may have died before PR_SET_PDEATHSIG was set.
+        if libc::getppid() as u32 != parent_pid {
+            return Err(Error::new("the study that started this process is gone"));
+        }
+    }
+    Ok(())
+}
+
+fn read_job(path: &Path) -> Result<Job, Error> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
+    serde_json::from_str(&text).map_err(|e| Error::new(format!("{}: {e}", path.display())))
+}
+
+/// Runs the job in this process: loads the system (as the parent did) and the scenario.
+fn run_job(job: &Job) -> Result<Outcome, Error> {
+    trace::open(&job.trace)?;
+    let mut system = System::read(&job.ssp)?;
+    if let Some(c) = &job.controller {
+        system.replace_fmu("controller", c)?;
+    }
+    let plan = Plan::new(&system)?;
+    study::run_scenario_through(
+        &plan,
+        &job.scenario,
+        Some(&job.csv),
+        job.step,
+        &mut |o, s, sink| {
+            cosim::run_units(&plan, o, s, sink, &mut |i| {
+                Ok(Box::new(Traced::new(&plan, i)?))
+            })
+        },
+    )
+}
+
+/// `err` prefixed with `scenario <id>: ` unless it already is.
+fn in_scenario(id: &str, err: &str) -> String {
+    let prefix = format!("scenario {id}: ");
+    if err.starts_with(&prefix) {
+        err.to_string()
+    } else {
+        format!("{prefix}{err}")
+    }
+}
+
+/// The child's `main`: runs the job in `job_path` and writes its report. Returns the exit
+/// status (0 once a report is written, whether the scenario succeeded or failed).
+pub fn child_main(job_path: &Path) -> i32 {
+    crate::logging::init();
+    let job = match read_job(job_path) {
+        Ok(j) => j,
+        Err(e) => {
+            eprintln!("crashsim {CHILD_COMMAND}: {e}");
+            return 2;
+        }
+    };
+    if let Err(e) = prepare_child(job.parent_pid) {
+        eprintln!("crashsim {CHILD_COMMAND}: {e}");
+        return 2;
+    }
+    let report = match run_job(&job) {
+        Ok(o) => Report::Done(WireOutcome::of(&o)),
+        Err(e) => Report::Failed(in_scenario(&job.scenario.id, &e.0)),
+    };
+    let text = serde_json::to_string(&report).expect("a report serializes");
+    let tmp = job.report.with_extension("tmp");
+    match std::fs::write(&tmp, text).and_then(|_| std::fs::rename(&tmp, &job.report)) {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("crashsim {CHILD_COMMAND}: {}: {e}", job.report.display());
+            2
+        }
+    }
+}
+
+/// If this process was started as a scenario's child (`crashsim __run-scenario JOB.json`),
+/// runs it and returns the exit status; else `None`. Called first in `main`, before the
+/// command line is parsed.
+pub fn child_main_if_asked() -> Option<i32> {
+    let mut args = std::env::args_os().skip(1);
+    if args.next().as_deref() != Some(std::ffi::OsStr::new(CHILD_COMMAND)) {
+        return None;
+    }
+    let job = args.next()?;
+    Some(child_main(Path::new(&job)))
+}
+
+/// What to run the scenarios of a study with.
+pub struct Spec<'a> {
+    pub ssp: &'a Path,
+    pub controller: Option<&'a Path>,
+    pub step: Option<f64>,
+    /// Children at a time.
+    pub jobs: usize,
+    /// Component names, in the plan's order (to name the one a crash was in).
+    pub names: &'a [String],
+    /// Where the CSVs go (`<id>.csv`).
+    pub result: &'a Path,
+    /// Job, report and record files, and the children's `TMPDIR`.
+    pub work: &'a Path,
+}
+
+/// A scenario's process, running.
+struct Running {
+    index: usize,
+    child: Child,
+    job: Job,
+    started: std::time::Instant,
+}
+
+/// A scenario's result: its outcome, or its error (which names the scenario).
+pub type ScenarioResult = Result<Outcome, String>;
+
+/// Why a study stopped before its end.
+#[derive(Debug)]
+pub enum Stop {
+    /// A signal (its number) asked the study to stop.
+    Signal(i32),
+    Error(Error),
+}
+
+impl From<Error> for Stop {
+    fn from(e: Error) -> Self {
+        Stop::Error(e)
+    }
+}
+
+/// Runs every scenario in a child process, `spec.jobs` at a time, and returns each one's
+/// outcome or error (in the order of `list`). `signal()` is polled: once it gives a signal,
+/// the children are killed and the study stops. `done(i, result, seconds)` is told of each
+/// scenario as it finishes.
+pub fn run_all(
+    spec: &Spec,
+    list: &[Scenario],
+    signal: &dyn Fn() -> Option<i32>,
+    done: &mut dyn FnMut(usize, &ScenarioResult, f64),
+) -> Result<Vec<ScenarioResult>, Stop> {
+    let exe = std::env::current_exe().map_err(|e| {
+        Error::new(format!(
+            "cannot find the crashsim binary to run scenarios: {e}"
+        ))
+    })?;
+    let tmp = spec.work.join("tmp");
+    std::fs::create_dir_all(&tmp).map_err(|e| Error::new(format!("{}: {e}", tmp.display())))?;
+    let mut results: Vec<Option<ScenarioResult>> = (0..list.len()).map(|_| None).collect();
+    let mut running: Vec<Running> = Vec::new();
+    let mut next = 0;
+    let jobs = spec.jobs.max(1);
+    loop {
+        if let Some(sig) = signal() {
+            for r in &mut running {
+                let _ = r.child.kill();
+                let _ = r.child.wait();
+            }
+            return Err(Stop::Signal(sig));
+        }
+        while running.len() < jobs && next < list.len() {
+            running.push(spawn(spec, &exe, &tmp, next, &list[next])?);
+            next += 1;
+        }
+        if running.is_empty() {
+            break;
+        }
+        let mut finished = false;
+        let mut k = 0;
+        while k < running.len() {
+            let status = running[k]
+                .child
+                .try_wait()
+                .map_err(|e| Error::new(format!("waiting for a scenario's process: {e}")))?;
+            let Some(status) = status else {
+                k += 1;
+                continue;
+            };
+            let r = running.swap_remove(k);
+            let result = collect(spec, &r, status);
+            if result.is_err() {
+                // A failed scenario has no results: its partial CSV goes.
+                let _ = std::fs::remove_file(&r.job.csv);
+            }
+            done(r.index, &result, r.started.elapsed().as_secs_f64());
+            results[r.index] = Some(result);
+            finished = true;
+        }
+        if !finished {
+            std::thread::sleep(std::time::Duration::from_millis(10));
+        }
+    }
+    Ok(results
+        .into_iter()
+        .map(|r| r.expect("every scenario ran"))
+        .collect())
+}
+
+fn spawn(
+    spec: &Spec,
+    exe: &Path,
+    tmp: &Path,
+    i: usize,
+    scenario: &Scenario,
+) -> Result<Running, Error> {
+    let job = Job {
+        parent_pid: std::process::id(),
+        ssp: spec.ssp.to_path_buf(),
+        controller: spec.controller.map(Path::to_path_buf),
+        scenario: scenario.clone(),
+        step: spec.step,
+        csv: spec.result.join(format!("{}.csv", scenario.id)),
+        report: spec.work.join(format!("{i}.report.json")),
+        trace: spec.work.join(format!("{i}.calls")),
+    };
+    let job_path = spec.work.join(format!("{i}.job.json"));
+    let text = serde_json::to_string(&job).expect("a job serializes");
+    std::fs::write(&job_path, text)
+        .map_err(|e| Error::new(format!("{}: {e}", job_path.display())))?;
+    trace::create(&job.trace)?;
+    // The child's stdout goes to our stderr: our stdout is the summary.
+    let stdout = std::io::stderr()
+        .as_fd()
+        .try_clone_to_owned()
+        .map(Stdio::from)
+        .unwrap_or_else(|_| Stdio::null());
+    let child = Command::new(exe)
+        .arg(CHILD_COMMAND)
+        .arg(&job_path)
+        .env("TMPDIR", tmp)
+        .stdin(Stdio::null())
+        .stdout(stdout)
+        .process_group(0)
+        .spawn()
+        .map_err(|e| {
+            Error::new(format!(
+                "scenario {}: cannot start its process ({}): {e}",
+                scenario.id,
+                exe.display()
+            ))
+        })?;
+    Ok(Running {
+        index: i,
+        child,
+        job,
+        started: std::time::Instant::now(),
+    })
+}
+
+/// A signal's name and what it usually means.
+fn signal_name(sig: i32) -> String {
+    let what = match sig {
+        libc::SIGSEGV => "SIGSEGV, invalid memory access",
+        libc::SIGBUS => "SIGBUS, bus error",
+        libc::SIGFPE => "SIGFPE, arithmetic fault",
+        libc::SIGILL => "SIGILL, illegal instruction",
+        libc::SIGABRT => "SIGABRT, aborted",
+        libc::SIGKILL => "SIGKILL, killed (out of memory?)",
+        libc::SIGTERM => "SIGTERM, terminated",
+        _ => "",
+    };
+    if what.is_empty() {
+        format!("signal {sig}")
+    } else {
+        format!("signal {sig}, {what}")
+    }
+}
+
+/// The outcome of a finished child: its report, or what its death says.
+fn collect(spec: &Spec, r: &Running, status: std::process::ExitStatus) -> ScenarioResult {
+    let id = &r.job.scenario.id;
+    if status.success() {
+        match std::fs::read_to_string(&r.job.report)
+            .map_err(|e| e.to_string())
+            .and_then(|t| serde_json::from_str::<Report>(&t).map_err(|e| e.to_string()))
+        {
+            Ok(Report::Done(w)) => {
+                return w
+                    .outcome()
+                    .map_err(|e| in_scenario(id, &format!("bad report: {e}")))
+            }
+            Ok(Report::Failed(e)) => return Err(e),
+            Err(e) => {
+                return Err(in_scenario(
+                    id,
+                    &format!(
+                        "its process exited without a readable report ({}: {e})",
+                        r.job.report.display()
+                    ),
+                ))
+            }
+        }
+    }
+    let how = match (status.signal(), status.code()) {
+        (Some(sig), _) => signal_name(sig),
+        (None, Some(c)) => format!("exit status {c} without a report"),
+        _ => "no report".to_string(),
+    };
+    let what = match trace::read(&r.job.trace) {
+        Some((Some(c), call, false, t)) => {
+            let comp = spec.names.get(c).map(String::as_str).unwrap_or("?");
+            format!(
+                "component {comp} crashed in {} at t = {t} s ({how})",
+                call.name()
+            )
+        }
+        Some((Some(c), call, true, t)) => {
+            let comp = spec.names.get(c).map(String::as_str).unwrap_or("?");
+            format!(
+                "the scenario's process died after {} of component {comp} had returned, at t = {t} s ({how})",
+                call.name()
+            )
+        }
+        Some((None, _, _, _)) => {
+            format!("the scenario's process died while loading the system and its FMUs ({how})")
+        }
+        None => format!("the scenario's process died before it started ({how})"),
+    };
+    Err(in_scenario(id, &what))
+}

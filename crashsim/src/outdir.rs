@@ -1,0 +1,552 @@
+//! The result folder of a study (`--out DIR`): complete or absent, one run at a time.
+//!
+//! A study never writes into `DIR`. It takes a lock beside it (`.DIR.crashsim.lock`), writes
+//! everything into a new folder beside it (`.DIR.crashsim-<pid>/result`) and, once every scenario
+//! has finished, puts that folder in place of `DIR` with one atomic `renameat2(RENAME_EXCHANGE)`
+//! (or a plain rename when `DIR` does not exist). The earlier result set, swapped out, is removed
+//! with the staging folder. So a reader sees the old set or the new one, never a mix, and a
+//! failed, interrupted or killed run leaves `DIR` exactly as it was.
+//!
+//! Rename-into-place was chosen over a manifest written last: a manifest protects only the
+//! readers that check it (the plotting script, a spreadsheet, `diff` do not), whereas a folder
+//! that is swapped whole is right for every reader without a protocol.
+//!
+//! - **Lock.** `flock` on the lock file, taken without waiting: a second run refuses at once and
+//!   names the first (its pid, start time and command, which the lock file holds). The kernel
+//!   drops the lock when its holder dies, even by SIGKILL, so a stale lock cannot block.
+//! - **Leftovers.** The staging folder of a run that was killed (SIGKILL leaves no chance to
+//!   clean up) is removed by the next run into the same `DIR`, under the lock.
+//! - **What may be replaced.** `DIR` must be absent, or a folder that holds only what a study
+//!   writes (`*.csv`, `*.ssv`, `summary.json`, `summary.md`, and the plotting script's
+//!   `figures/`), so that `--out ~` cannot wipe a home folder. A symlink as `DIR` is refused:
+//!   the study would replace the link, not the folder it points to.
+//! - **Symlinks inside `DIR`** are never followed: nothing is written into `DIR`, and the old
+//!   set (links included) is removed without following links.
+//! - **Durability.** Every file of the new set and the folder itself are `fsync`ed before the
+//!   swap, and the parent folder after it.
+//!
+//! The temporary files of a run (the children's working files, the FMUs they unpack) are kept
+//! in the staging folder too ([`ResultDir::work`]), so they go when it goes.
+
+use crate::Error;
+use std::ffi::{CString, OsStr, OsString};
+use std::fs::File;
+use std::io::{Seek, Write};
+use std::os::unix::ffi::OsStrExt;
+use std::os::unix::fs::{MetadataExt, OpenOptionsExt};
+use std::os::unix::io::AsRawFd;
+use std::path::{Path, PathBuf};
+
+/// The entries a study writes into its result folder (and the plotting script's `figures/`):
+/// the only ones a folder may hold for a study to replace it.
+fn written_by_a_study(name: &OsStr, is_dir: bool) -> bool {
+    let Some(name) = name.to_str() else {
+        return false;
+    };
+    if is_dir {
+        return name == "figures";
+    }
+    name == "summary.json"
+        || name == "summary.md"
+        || name.ends_with(".csv")
+        || name.ends_with(".ssv")
+}
+
+fn io_error(what: &Path, e: std::io::Error) -> Error {
+    Error::new(format!("{}: {e}", what.display()))
+}
+
+/// A result folder being written: the lock, and the staging folder that becomes `DIR` at
+/// [`ResultDir::commit`]. Dropped without a commit, it removes the staging folder and releases
+/// the lock, leaving `DIR` as it was.
+pub struct ResultDir {
+    out: PathBuf,
+    parent: PathBuf,
+    staging: PathBuf,
+    lock: Option<Lock>,
+}
+
+impl ResultDir {
+    /// Takes the lock of `out`, removes what killed runs left beside it, checks that `out` may
+    /// be replaced and makes a fresh staging folder. Refuses at once if another run holds the
+    /// lock.
+    pub fn begin(out: &Path) -> Result<ResultDir, Error> {
+        let name = out
+            .file_name()
+            .filter(|n| *n != "." && *n != "..")
+            .ok_or_else(|| {
+                Error::new(format!(
+                    "--out {}: give the name of a folder for the results (a study replaces that folder whole)",
+                    out.display()
+                ))
+            })?
+            .to_os_string();
+        let parent = match out.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        std::fs::create_dir_all(&parent).map_err(|e| io_error(&parent, e))?;
+        let lock = Lock::take(&parent.join(hidden(&name, ".crashsim.lock")), out)?;
+        let prefix = hidden(&name, ".crashsim-");
+        recover_leftovers(&parent, &prefix, out)?;
+        check_replaceable(out)?;
+        let mut staging_name = prefix;
+        staging_name.push(std::process::id().to_string());
+        let staging = parent.join(staging_name);
+        let dir = ResultDir {
+            out: out.to_path_buf(),
+            parent,
+            staging,
+            lock: Some(lock),
+        };
+        std::fs::create_dir(&dir.staging).map_err(|e| io_error(&dir.staging, e))?;
+        for sub in ["result", "work"] {
+            let p = dir.staging.join(sub);
+            std::fs::create_dir(&p).map_err(|e| io_error(&p, e))?;
+        }
+        Ok(dir)
+    }
+
+    /// The folder the run writes its results into (it becomes `--out` at the commit).
+    pub fn result(&self) -> PathBuf {
+        self.staging.join("result")
+    }
+
+    /// A folder for the run's temporary files, removed with the staging folder.
+    pub fn work(&self) -> PathBuf {
+        self.staging.join("work")
+    }
+
+    /// The staging folder (the parent of [`ResultDir::result`] and [`ResultDir::work`]).
+    pub fn staging(&self) -> &Path {
+        &self.staging
+    }
+
+    /// Puts the new result set in place of `--out` atomically, removes the old set and the
+    /// staging folder, and releases the lock.
+    pub fn commit(mut self) -> Result<(), Error> {
+        let new = self.result();
+        sync_tree(&new)?;
+        match std::fs::symlink_metadata(&self.out) {
+            Ok(_) => {
+                check_replaceable(&self.out)?;
+                exchange(&new, &self.out)?
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                std::fs::rename(&new, &self.out).map_err(|e| {
+                    Error::new(format!(
+                        "cannot move {} to {}: {e}",
+                        new.display(),
+                        self.out.display()
+                    ))
+                })?;
+            }
+            Err(e) => return Err(io_error(&self.out, e)),
+        }
+        sync_dir(&self.parent)?;
+        // `new` now holds the old set; it goes with the staging folder.
+        self.cleanup();
+        Ok(())
+    }
+
+    fn cleanup(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.staging);
+        if let Some(mut lock) = self.lock.take() {
+            lock.release();
+        }
+    }
+}
+
+impl Drop for ResultDir {
+    fn drop(&mut self) {
+        self.cleanup();
+    }
+}
+
+/// `.NAME<suffix>`.
+fn hidden(name: &OsStr, suffix: &str) -> OsString {
+    let mut s = OsString::from(".");
+    s.push(name);
+    s.push(suffix);
+    s
+}
+
+/// `out` is absent, or a real folder holding only what a study writes.
+fn check_replaceable(out: &Path) -> Result<(), Error> {
+    let meta = match std::fs::symlink_metadata(out) {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
+        Err(e) => return Err(io_error(out, e)),
+    };
+    if meta.file_type().is_symlink() {
+        let target = std::fs::read_link(out)
+            .map(|t| t.display().to_string())
+            .unwrap_or_else(|_| "?".into());
+        return Err(Error::new(format!(
+            "--out {} is a symbolic link (to {target}): a study replaces its result folder whole and follows no link; give the folder itself",
+            out.display()
+        )));
+    }
+    if !meta.is_dir() {
+        return Err(Error::new(format!(
+            "--out {} exists and is not a folder",
+            out.display()
+        )));
+    }
+    let mut foreign = Vec::new();
+    for entry in std::fs::read_dir(out).map_err(|e| io_error(out, e))? {
+        let entry = entry.map_err(|e| io_error(out, e))?;
+        let is_dir = entry.file_type().map(|t| t.is_dir()).unwrap_or(false);
+        if !written_by_a_study(&entry.file_name(), is_dir) {
+            foreign.push(format!(
+                "{}{}",
+                entry.file_name().to_string_lossy(),
+                if is_dir { "/" } else { "" }
+            ));
+        }
+    }
+    if !foreign.is_empty() {
+        foreign.sort();
+        let more = foreign.len().saturating_sub(5);
+        foreign.truncate(5);
+        return Err(Error::new(format!(
+            "--out {} holds {}{} that a study does not write: a study replaces its result folder whole, so it must be absent, empty or an earlier result set (move those away or choose another --out)",
+            out.display(),
+            foreign.join(", "),
+            if more > 0 { format!(" and {more} more") } else { String::new() }
+        )));
+    }
+    Ok(())
+}
+
+/// Removes the staging folders that killed runs left beside `out` (the caller holds the lock,
+/// so none of them is live). A kill between the two renames of [`exchange`]'s fallback leaves
+/// the old set in `<staging>/old` and no `out`: it is put back first.
+fn recover_leftovers(parent: &Path, prefix: &OsStr, out: &Path) -> Result<(), Error> {
+    let entries = match std::fs::read_dir(parent) {
+        Ok(e) => e,
+        Err(e) => return Err(io_error(parent, e)),
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        if !name.as_bytes().starts_with(prefix.as_bytes()) {
+            continue;
+        }
+        let path = entry.path();
+        if !entry.file_type().map(|t| t.is_dir()).unwrap_or(false) {
+            continue;
+        }
+        let old = path.join("old");
+        if old.is_dir() && std::fs::symlink_metadata(out).is_err() {
+            std::fs::rename(&old, out).map_err(|e| {
+                Error::new(format!(
+                    "cannot restore the earlier result set {} to {}: {e}",
+                    old.display(),
+                    out.display()
+                ))
+            })?;
+        }
+        std::fs::remove_dir_all(&path).map_err(|e| {
+            Error::new(format!(
+                "cannot remove {} (left by a run that was killed): {e}",
+                path.display()
+            ))
+        })?;
+    }
+    Ok(())
+}
+
+fn c_path(p: &Path) -> Result<CString, Error> {
+    CString::new(p.as_os_str().as_bytes())
+        .map_err(|_| Error::new(format!("{}: the path contains NUL", p.display())))
+}
+
+/// Swaps the folders `new` and `out` atomically. Where the file system cannot exchange, the
+/// old set is first renamed into the staging folder (`<staging>/old`, which
+/// [`recover_leftovers`] puts back if the run dies before the second rename), then `new` is
+/// renamed to `out`; `new`'s path then holds the old set either way.
+fn exchange(new: &Path, out: &Path) -> Result<(), Error> {
+    let (a, b) = (c_path(new)?, c_path(out)?);
+    // SAFETY: two valid C strings; renameat2 only reads them.
+    let r = unsafe {
+        libc::renameat2(
+            libc::AT_FDCWD,
+            a.as_ptr(),
+            libc::AT_FDCWD,
+            b.as_ptr(),
+            libc::RENAME_EXCHANGE,
+        )
+    };
+    if r == 0 {
+        return Ok(());
+    }
+    let e = std::io::Error::last_os_error();
+    if !matches!(e.raw_os_error(), Some(libc::EINVAL) | Some(libc::ENOSYS)) {
+        return Err(Error::new(format!(
+            "cannot put {} in place of {}: {e}",
+            new.display(),
+            out.display()
+        )));
+    }
+    let old = new.with_file_name("old");
+    std::fs::rename(out, &old).map_err(|e| {
+        Error::new(format!(
+            "cannot move {} aside to {}: {e}",
+            out.display(),
+            old.display()
+        ))
+    })?;
+    std::fs::rename(new, out).map_err(|e| {
+        let _ = std::fs::rename(&old, out);
+        Error::new(format!(
+            "cannot move {} to {}: {e}",
+            new.display(),
+            out.display()
+        ))
+    })?;
+    std::fs::rename(&old, new).map_err(|e| io_error(&old, e))
+}
+
+/// `fsync` of every regular file under `dir` and of the folders.
+fn sync_tree(dir: &Path) -> Result<(), Error> {
+    for entry in std::fs::read_dir(dir).map_err(|e| io_error(dir, e))? {
+        let entry = entry.map_err(|e| io_error(dir, e))?;
+        let t = entry.file_type().map_err(|e| io_error(&entry.path(), e))?;
+        if t.is_dir() {
+            sync_tree(&entry.path())?;
+        } else if t.is_file() {
+            let p = entry.path();
+            File::open(&p)
+                .and_then(|f| f.sync_all())
+                .map_err(|e| io_error(&p, e))?;
+        }
+    }
+    sync_dir(dir)
+}
+
+fn sync_dir(dir: &Path) -> Result<(), Error> {
+    File::open(dir)
+        .and_then(|f| f.sync_all())
+        .map_err(|e| io_error(dir, e))
+}
+
+/// The lock of a result folder: an exclusive `flock` on `.DIR.crashsim.lock`, whose content
+/// names the holder.
+struct Lock {
+    path: PathBuf,
+    file: Option<File>,
+}
+
+/// What a lock file says of its holder.
+fn holder_text(path: &Path) -> String {
+    // The holder writes its record right after taking the lock: read until it is there.
+    for _ in 0..50 {
+        if let Ok(s) = std::fs::read_to_string(path) {
+            let s = s.trim();
+            if !s.is_empty() {
+                return s.lines().collect::<Vec<_>>().join(", ");
+            }
+        }
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    "pid unknown".into()
+}
+
+impl Lock {
+    fn take(path: &Path, out: &Path) -> Result<Lock, Error> {
+        // A lock file that was unlinked by its holder between our open and our flock is not
+        // the lock any more: retry on the new one.
+        for _ in 0..100 {
+            let mut file = std::fs::OpenOptions::new()
+                .read(true)
+                .write(true)
+                .create(true)
+                .truncate(false)
+                .mode(0o644)
+                .custom_flags(libc::O_NOFOLLOW | libc::O_CLOEXEC)
+                .open(path)
+                .map_err(|e| io_error(path, e))?;
+            // SAFETY: a valid open descriptor.
+            if unsafe { libc::flock(file.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) } != 0 {
+                let e = std::io::Error::last_os_error();
+                if e.raw_os_error() == Some(libc::EWOULDBLOCK) {
+                    return Err(Error::new(format!(
+                        "--out {}: another study is writing there ({}); wait for it to finish or choose another --out",
+                        out.display(),
+                        holder_text(path)
+                    )));
+                }
+                return Err(io_error(path, e));
+            }
+            let same = match (file.metadata(), std::fs::symlink_metadata(path)) {
+                (Ok(a), Ok(b)) => a.ino() == b.ino() && a.dev() == b.dev(),
+                _ => false,
+            };
+            if !same {
+                continue;
+            }
+            let record = format!(
+                "pid {}\nstarted {}\ncommand {}\n",
+                std::process::id(),
+                utc_now(),
+                std::env::args().collect::<Vec<_>>().join(" ")
+            );
+            file.set_len(0)
+                .and_then(|_| file.rewind())
+                .and_then(|_| file.write_all(record.as_bytes()))
+                .map_err(|e| io_error(path, e))?;
+            return Ok(Lock {
+                path: path.to_path_buf(),
+                file: Some(file),
+            });
+        }
+        Err(Error::new(format!(
+            "{}: cannot take the lock (it keeps being replaced)",
+            path.display()
+        )))
+    }
+
+    /// Removes the lock file while holding the lock, then drops the lock.
+    fn release(&mut self) {
+        if let Some(f) = self.file.take() {
+            let _ = std::fs::remove_file(&self.path);
+            drop(f);
+        }
+    }
+}
+
+impl Drop for Lock {
+    fn drop(&mut self) {
+        self.release();
+    }
+}
+
+/// The current time as `YYYY-MM-DDTHH:MM:SSZ` (UTC).
+pub fn utc_now() -> String {
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_secs())
+        .unwrap_or(0);
+    let (days, rem) = (secs / 86_400, secs % 86_400);
+    // Civil date from days since 1970-01-01 (H. Hinnant's algorithm).
+    let z = days as i64 + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + (m <= 2) as i64;
+    format!(
+        "{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z",
+        rem / 3600,
+        rem % 3600 / 60,
+        rem % 60
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn utc_now_has_the_iso_shape() {
+        let s = utc_now();
+        assert_eq!(s.len(), 20, "{s}");
+        assert!(s.starts_with("20") && s.ends_with('Z'), "{s}");
+    }
+
+    #[test]
+    fn a_commit_replaces_the_folder_whole_and_a_drop_leaves_it() {
+        let d = tempfile::tempdir().unwrap();
+        let out = d.path().join("results");
+        std::fs::create_dir(&out).unwrap();
+        std::fs::write(out.join("summary.json"), "old").unwrap();
+        std::fs::write(out.join("a.csv"), "old").unwrap();
+        // Dropped without a commit: the old set stays, nothing is left beside it.
+        {
+            let r = ResultDir::begin(&out).unwrap();
+            std::fs::write(r.result().join("summary.json"), "new").unwrap();
+        }
+        assert_eq!(
+            std::fs::read_to_string(out.join("summary.json")).unwrap(),
+            "old"
+        );
+        let names = |p: &Path| {
+            let mut v: Vec<String> = std::fs::read_dir(p)
+                .unwrap()
+                .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+                .collect();
+            v.sort();
+            v
+        };
+        assert_eq!(names(d.path()), ["results"]);
+        let r = ResultDir::begin(&out).unwrap();
+        std::fs::write(r.result().join("summary.json"), "new").unwrap();
+        r.commit().unwrap();
+        assert_eq!(names(&out), ["summary.json"]);
+        assert_eq!(
+            std::fs::read_to_string(out.join("summary.json")).unwrap(),
+            "new"
+        );
+        assert_eq!(names(d.path()), ["results"]);
+    }
+
+    #[test]
+    fn a_second_run_is_refused_naming_the_first() {
+        let d = tempfile::tempdir().unwrap();
+        let out = d.path().join("results");
+        let first = ResultDir::begin(&out).unwrap();
+        let e = ResultDir::begin(&out)
+            .err()
+            .expect("the second run was let in");
+        assert!(
+            e.0.contains("another study is writing there")
+                && e.0.contains(&format!("pid {}", std::process::id()))
+                && e.0.contains("started 20"),
+            "{e}"
+        );
+        drop(first);
+        ResultDir::begin(&out).unwrap();
+    }
+
+    #[test]
+    fn a_folder_with_other_files_or_a_symlink_is_not_replaced() {
+        let d = tempfile::tempdir().unwrap();
+        let out = d.path().join("home");
+        std::fs::create_dir(&out).unwrap();
+        std::fs::write(out.join("notes.txt"), "mine").unwrap();
+        let e = ResultDir::begin(&out).err().unwrap();
+        assert!(
+            e.0.contains("notes.txt") && e.0.contains("does not write"),
+            "{e}"
+        );
+        let link = d.path().join("link");
+        std::os::unix::fs::symlink(&out, &link).unwrap();
+        let e = ResultDir::begin(&link).err().unwrap();
+        assert!(e.0.contains("symbolic link"), "{e}");
+        for bad in [".", "/"] {
+            let e = ResultDir::begin(Path::new(bad)).err().unwrap();
+            assert!(e.0.contains("give the name of a folder"), "{e}");
+        }
+    }
+
+    #[test]
+    fn leftovers_of_a_killed_run_are_removed_and_an_old_set_put_back() {
+        let d = tempfile::tempdir().unwrap();
+        let out = d.path().join("results");
+        // A run killed between the two renames of the fallback: the old set in <staging>/old.
+        let left = d.path().join(".results.crashsim-999999");
+        std::fs::create_dir_all(left.join("old")).unwrap();
+        std::fs::write(left.join("old/summary.json"), "old").unwrap();
+        std::fs::create_dir_all(left.join("work/tmp")).unwrap();
+        let r = ResultDir::begin(&out).unwrap();
+        assert!(!left.exists());
+        assert_eq!(
+            std::fs::read_to_string(out.join("summary.json")).unwrap(),
+            "old"
+        );
+        drop(r);
+    }
+}
