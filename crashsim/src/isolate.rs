@@ -516,6 +516,19 @@ struct Running {
     started: std::time::Instant,
 }
 
+/// The running children; whichever way [`run_all`] returns, the ones still running are killed
+/// and reaped.
+struct Pool(Vec<Running>);
+
+impl Drop for Pool {
+    fn drop(&mut self) {
+        for r in &mut self.0 {
+            let _ = r.child.kill();
+            let _ = r.child.wait();
+        }
+    }
+}
+
 /// A scenario's result: its outcome, or its error (which names the scenario).
 pub type ScenarioResult = Result<Outcome, String>;
 
@@ -551,15 +564,13 @@ pub fn run_all(
     let tmp = spec.work.join("tmp");
     std::fs::create_dir_all(&tmp).map_err(|e| Error::new(format!("{}: {e}", tmp.display())))?;
     let mut results: Vec<Option<ScenarioResult>> = (0..list.len()).map(|_| None).collect();
-    let mut running: Vec<Running> = Vec::new();
+    let mut pool = Pool(Vec::new());
+    let running = &mut pool.0;
     let mut next = 0;
     let jobs = spec.jobs.max(1);
     loop {
         if let Some(sig) = signal() {
-            for r in &mut running {
-                let _ = r.child.kill();
-                let _ = r.child.wait();
-            }
+            // The pool kills the children.
             return Err(Stop::Signal(sig));
         }
         while running.len() < jobs && next < list.len() {

@@ -16,10 +16,13 @@
 //!   drops the lock when its holder dies, even by SIGKILL, so a stale lock cannot block.
 //! - **Leftovers.** The staging folder of a run that was killed (SIGKILL leaves no chance to
 //!   clean up) is removed by the next run into the same `DIR`, under the lock.
-//! - **What may be replaced.** `DIR` must be absent, or a folder that holds only what a study
-//!   writes (`*.csv`, `*.ssv`, `summary.json`, `summary.md`, and the plotting script's
-//!   `figures/`), so that `--out ~` cannot wipe a home folder. A symlink as `DIR` is refused:
-//!   the study would replace the link, not the folder it points to.
+//! - **What is replaced, what is kept.** The files a study writes (`*.csv`, `*.ssv`,
+//!   `summary.json`, `summary.md`) and the plotting script's `figures/` (drawn from them) are
+//!   replaced: the new set holds exactly this run's. Other files in `DIR` (the benchmark's
+//!   `bench.md`, notes) are kept: at the commit they are hard-linked into the new set (copied
+//!   where links are not possible; symlinks recreated as links). A `DIR` that holds other
+//!   folders, or is a symlink, is refused before anything is written, so that `--out ~` cannot
+//!   swap away a home folder and a link is not silently replaced by a folder.
 //! - **Symlinks inside `DIR`** are never followed: nothing is written into `DIR`, and the old
 //!   set (links included) is removed without following links.
 //! - **Durability.** Every file of the new set and the folder itself are `fsync`ed before the
@@ -37,8 +40,8 @@ use std::os::unix::fs::{MetadataExt, OpenOptionsExt};
 use std::os::unix::io::AsRawFd;
 use std::path::{Path, PathBuf};
 
-/// The entries a study writes into its result folder (and the plotting script's `figures/`):
-/// the only ones a folder may hold for a study to replace it.
+/// The entries a study writes into its result folder (and the plotting script's `figures/`,
+/// drawn from them): replaced by a run. Other files are carried over ([`carry_over`]).
 fn written_by_a_study(name: &OsStr, is_dir: bool) -> bool {
     let Some(name) = name.to_str() else {
         return false;
@@ -130,6 +133,7 @@ impl ResultDir {
         match std::fs::symlink_metadata(&self.out) {
             Ok(_) => {
                 check_replaceable(&self.out)?;
+                carry_over(&self.out, &new)?;
                 exchange(&new, &self.out)?
             }
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
@@ -196,12 +200,13 @@ fn check_replaceable(out: &Path) -> Result<(), Error> {
     let mut foreign = Vec::new();
     for entry in std::fs::read_dir(out).map_err(|e| io_error(out, e))? {
         let entry = entry.map_err(|e| io_error(out, e))?;
-        let is_dir = entry.file_type().map(|t| t.is_dir()).unwrap_or(false);
-        if !written_by_a_study(&entry.file_name(), is_dir) {
+        let t = entry.file_type().map_err(|e| io_error(&entry.path(), e))?;
+        let keepable = t.is_file() || t.is_symlink();
+        if !keepable && !written_by_a_study(&entry.file_name(), t.is_dir()) {
             foreign.push(format!(
                 "{}{}",
                 entry.file_name().to_string_lossy(),
-                if is_dir { "/" } else { "" }
+                if t.is_dir() { "/" } else { "" }
             ));
         }
     }
@@ -210,11 +215,45 @@ fn check_replaceable(out: &Path) -> Result<(), Error> {
         let more = foreign.len().saturating_sub(5);
         foreign.truncate(5);
         return Err(Error::new(format!(
-            "--out {} holds {}{} that a study does not write: a study replaces its result folder whole, so it must be absent, empty or an earlier result set (move those away or choose another --out)",
+            "--out {} holds {}{} that a study does not write: a study replaces its result folder (keeping loose files), so it must not hold other folders (move those away or choose another --out)",
             out.display(),
             foreign.join(", "),
             if more > 0 { format!(" and {more} more") } else { String::new() }
         )));
+    }
+    Ok(())
+}
+
+/// Puts the files of the old set that a study does not write (a benchmark report, notes) into
+/// the new set: hard links (the old set stays whole until the swap), copies where links fail,
+/// symlinks as links (not followed).
+fn carry_over(old: &Path, new: &Path) -> Result<(), Error> {
+    let entries = match std::fs::read_dir(old) {
+        Ok(e) => e,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
+        Err(e) => return Err(io_error(old, e)),
+    };
+    for entry in entries {
+        let entry = entry.map_err(|e| io_error(old, e))?;
+        let t = entry.file_type().map_err(|e| io_error(&entry.path(), e))?;
+        let name = entry.file_name();
+        if written_by_a_study(&name, t.is_dir()) {
+            continue;
+        }
+        let (from, to) = (entry.path(), new.join(&name));
+        let r = if t.is_symlink() {
+            std::fs::read_link(&from).and_then(|target| std::os::unix::fs::symlink(target, &to))
+        } else if t.is_file() {
+            std::fs::hard_link(&from, &to).or_else(|_| std::fs::copy(&from, &to).map(|_| ()))
+        } else {
+            continue;
+        };
+        r.map_err(|e| {
+            Error::new(format!(
+                "cannot keep {} in the new result set: {e}",
+                from.display()
+            ))
+        })?;
     }
     Ok(())
 }
@@ -512,14 +551,13 @@ mod tests {
     }
 
     #[test]
-    fn a_folder_with_other_files_or_a_symlink_is_not_replaced() {
+    fn a_folder_with_other_folders_or_a_symlink_is_refused() {
         let d = tempfile::tempdir().unwrap();
         let out = d.path().join("home");
-        std::fs::create_dir(&out).unwrap();
-        std::fs::write(out.join("notes.txt"), "mine").unwrap();
+        std::fs::create_dir_all(out.join("projects")).unwrap();
         let e = ResultDir::begin(&out).err().unwrap();
         assert!(
-            e.0.contains("notes.txt") && e.0.contains("does not write"),
+            e.0.contains("projects/") && e.0.contains("does not write"),
             "{e}"
         );
         let link = d.path().join("link");
@@ -530,6 +568,34 @@ mod tests {
             let e = ResultDir::begin(Path::new(bad)).err().unwrap();
             assert!(e.0.contains("give the name of a folder"), "{e}");
         }
+    }
+
+    #[test]
+    fn loose_files_are_kept_and_the_studys_own_replaced() {
+        let d = tempfile::tempdir().unwrap();
+        let out = d.path().join("results");
+        std::fs::create_dir_all(out.join("figures")).unwrap();
+        std::fs::write(out.join("bench.md"), "bench").unwrap();
+        std::fs::write(out.join("old.csv"), "old").unwrap();
+        std::fs::write(out.join("figures/fig07.png"), "old").unwrap();
+        std::os::unix::fs::symlink("/nowhere", out.join("notes")).unwrap();
+        let r = ResultDir::begin(&out).unwrap();
+        std::fs::write(r.result().join("new.csv"), "new").unwrap();
+        r.commit().unwrap();
+        let mut names: Vec<String> = std::fs::read_dir(&out)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        assert_eq!(names, ["bench.md", "new.csv", "notes"]);
+        assert_eq!(
+            std::fs::read_to_string(out.join("bench.md")).unwrap(),
+            "bench"
+        );
+        assert_eq!(
+            std::fs::read_link(out.join("notes")).unwrap(),
+            Path::new("/nowhere")
+        );
     }
 
     #[test]

@@ -134,17 +134,26 @@ fn a_refused_scenario_leaves_the_earlier_set_byte_identical() {
 }
 
 #[test]
-fn a_folder_that_is_not_a_result_set_is_refused_untouched() {
+fn a_folder_with_other_folders_is_refused_untouched_and_loose_files_are_kept() {
     let p = Place::new();
-    std::fs::create_dir(p.path("mine")).unwrap();
+    std::fs::create_dir_all(p.path("mine/data")).unwrap();
     std::fs::write(p.path("mine/notes.txt"), "my notes").unwrap();
     let o = run(p.study("mine", &[short(&p.scen(), "a", 1)], 1, &[]));
     assert!(!o.status.success());
-    assert_names(
-        &stderr(&o),
-        &["--out", "mine", "notes.txt", "does not write"],
+    assert_names(&stderr(&o), &["--out", "mine", "data/", "does not write"]);
+    assert_eq!(names(&p.path("mine")), ["data", "notes.txt"]);
+    // Without the folder: the study's files replace the old set's, loose files stay.
+    std::fs::remove_dir(p.path("mine/data")).unwrap();
+    let o = run(p.study("mine", &[short(&p.scen(), "a", 1)], 1, &[]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        names(&p.path("mine")),
+        ["a.csv", "a.ssv", "notes.txt", "summary.json", "summary.md"]
     );
-    assert_eq!(names(&p.path("mine")), ["notes.txt"]);
+    assert_eq!(
+        std::fs::read_to_string(p.path("mine/notes.txt")).unwrap(),
+        "my notes"
+    );
     std::os::unix::fs::symlink(p.path("mine"), p.path("link")).unwrap();
     let o = run(p.study("link", &[short(&p.scen(), "a", 1)], 1, &[]));
     assert!(!o.status.success());
