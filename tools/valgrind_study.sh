@@ -30,6 +30,8 @@ if [[ ! -x "$CRASHSIM" ]]; then
 fi
 
 OUT="$(mktemp -d "${TMPDIR:-/tmp}/valgrind-study.XXXXXX")"
+# The study runs each scenario in a child process (the FMUs are loaded there): valgrind follows
+# the children (--trace-children) and writes one log per process; LOG is all of them.
 LOG="$OUT/valgrind.log"
 trap 'rm -rf "$OUT"' EXIT
 
@@ -37,14 +39,16 @@ start=$(date +%s)
 set +e
 "$VALGRIND" --tool=memcheck --error-exitcode=99 --leak-check=full \
     --errors-for-leak-kinds=definite --show-leak-kinds=definite \
-    --track-origins=no --num-callers=30 --log-file="$LOG" \
+    --track-origins=no --num-callers=30 --trace-children=yes --log-file="$OUT/valgrind.%p.log" \
     "$CRASHSIM" study --out "$OUT/results" "$@" >"$OUT/study.out" 2>&1
 rc=$?
 set -e
 elapsed=$(( $(date +%s) - start ))
+cat "$OUT"/valgrind.*.log > "$LOG"
+processes=$(ls "$OUT"/valgrind.*.log | wc -l)
 
 summary="$(grep -E 'ERROR SUMMARY|definitely lost|indirectly lost|possibly lost|no leaks are possible|Invalid (read|write)' "$LOG" | sed 's/^==[0-9]*== //' | sort | uniq -c || true)"
-echo "valgrind_study: crashsim study $* under valgrind: exit $rc after ${elapsed} s"
+echo "valgrind_study: crashsim study $* under valgrind ($processes processes): exit $rc after ${elapsed} s"
 echo "$summary"
 if [[ $rc -ne 0 ]]; then
     echo "---- study output ----"
@@ -53,8 +57,9 @@ if [[ $rc -ne 0 ]]; then
     grep -v '^--' "$LOG" | tail -n 200
     exit "$rc"
 fi
-# Belt and braces: a zero exit with an error in the log still fails.
-if ! grep -q 'ERROR SUMMARY: 0 errors' "$LOG"; then
+# Belt and braces: a zero exit with an error in a log still fails (every process's log must
+# end with 0 errors).
+if [[ $(grep -c 'ERROR SUMMARY: 0 errors' "$LOG") -ne $processes ]]; then
     echo "valgrind_study: the log reports errors although valgrind exited 0" >&2
     tail -n 100 "$LOG"
     exit 98

@@ -428,17 +428,26 @@ fn run_job(job: &Job) -> Result<Outcome, Error> {
         system.replace_fmu("controller", c)?;
     }
     let plan = Plan::new(&system)?;
-    study::run_scenario_through(
-        &plan,
-        &job.scenario,
-        Some(&job.csv),
-        job.step,
-        &mut |o, s, sink| {
-            cosim::run_units(&plan, o, s, sink, &mut |i| {
-                Ok(Box::new(Traced::new(&plan, i)?))
-            })
-        },
-    )
+    // The scenario runs on a thread of its own while the FMUs stay loaded, as in-process
+    // studies run: the FMUs' thread-local memory is released when the thread ends, while
+    // their libraries are still loaded.
+    let run = std::thread::scope(|s| {
+        s.spawn(|| {
+            study::run_scenario_through(
+                &plan,
+                &job.scenario,
+                Some(&job.csv),
+                job.step,
+                &mut |o, s, sink| {
+                    cosim::run_units(&plan, o, s, sink, &mut |i| {
+                        Ok(Box::new(Traced::new(&plan, i)?))
+                    })
+                },
+            )
+        })
+        .join()
+    });
+    run.unwrap_or_else(|_| Err(Error::new("the master panicked (its message is above)")))
 }
 
 /// `err` prefixed with `scenario <id>: ` unless it already is.
