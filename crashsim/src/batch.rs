@@ -60,9 +60,19 @@ impl Signals {
     }
 }
 
-/// Checks every scenario against the system before any run: its fields, and that each of its
-/// parameter overrides names a parameter of the right type.
+/// Checks every scenario against the system before any run: the ids are unique, and each
+/// scenario's fields and parameter overrides (a parameter of the right type) are valid.
 pub fn check_scenarios(plan: &Plan, list: &[Scenario]) -> Result<(), Error> {
+    // Each scenario writes <id>.csv and <id>.ssv.
+    let mut seen = std::collections::HashSet::new();
+    for sc in list {
+        if !seen.insert(sc.id.as_str()) {
+            return Err(Error::new(format!(
+                "scenario id {} is given twice: each scenario writes <id>.csv, so ids must be unique",
+                sc.id
+            )));
+        }
+    }
     for sc in list {
         sc.validate()?;
         let ov = study::overrides(plan, sc, sc.impact_speed, 0.0)?;

@@ -160,3 +160,23 @@ fn a_folder_with_other_folders_is_refused_untouched_and_loose_files_are_kept() {
     assert_names(&stderr(&o), &["--out", "symbolic link"]);
     p.assert_clean(&["link", "mine"]);
 }
+
+#[test]
+fn two_scenarios_with_one_id_are_refused_before_any_run() {
+    let p = Place::new();
+    let before = earlier_set(&p);
+    let one = short(&p.scen(), "a", 1);
+    let other = p.path("scen/other.json");
+    std::fs::write(
+        &other,
+        std::fs::read_to_string(&one)
+            .unwrap()
+            .replace(r#""case":1"#, r#""case":2"#),
+    )
+    .unwrap();
+    let o = run(p.study("results", &[one, other], 2, &[]));
+    assert!(!o.status.success());
+    assert_names(&stderr(&o), &["scenario id a is given twice"]);
+    assert_eq!(snapshot(&p.path("results")), before);
+    p.assert_clean(&["results"]);
+}
