@@ -11,7 +11,7 @@ use clap::{Args, Parser, Subcommand};
 use crashsim::cosim::Plan;
 use crashsim::scenario::{self, Scenario};
 use crashsim::ssd::System;
-use crashsim::study::{self, Outcome};
+use crashsim::study;
 use crashsim::Error;
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -270,89 +270,52 @@ fn say(text: &str) -> Result<(), Error> {
     }
 }
 
-fn write_file(path: &Path, contents: &str) -> Result<(), Error> {
-    std::fs::write(path, contents).map_err(|e| Error::new(format!("{}: {e}", path.display())))
-}
-
 fn study(args: &StudyArgs) -> Result<(), Error> {
     let list = scenarios(args)?;
-    let (_system, plan) = load(&args.system)?;
-    check_parameters(&plan, &list)?;
-    let estimate = estimated_csv_bytes(&list, plan.columns().len());
-    if estimate > OUTPUT_LIMIT && !args.force {
-        return Err(Error::new(format!(
-            "the CSV files of these {} scenarios would take about {:.1} GB, above the limit of {:.0} GB (a smaller --step or shorter scenarios write more rows): give --force to run anyway",
-            list.len(),
-            estimate / 1e9,
-            OUTPUT_LIMIT / 1e9
-        )));
-    }
-    if let Some(free) = free_bytes(&args.out) {
-        if estimate > free as f64 && !args.force {
+    {
+        // The checks that need the system, before anything is written; batch::run loads it
+        // again inside its staging folder.
+        let (_system, plan) = load(&args.system)?;
+        check_parameters(&plan, &list)?;
+        let estimate = estimated_csv_bytes(&list, plan.columns().len());
+        if estimate > OUTPUT_LIMIT && !args.force {
             return Err(Error::new(format!(
-                "the CSV files of these {} scenarios would take about {:.2} GB, more than the {:.2} GB free where {} is: give --force to run anyway",
+                "the CSV files of these {} scenarios would take about {:.1} GB, above the limit of {:.0} GB (a smaller --step or shorter scenarios write more rows): give --force to run anyway",
                 list.len(),
                 estimate / 1e9,
-                free as f64 / 1e9,
-                args.out.display()
+                OUTPUT_LIMIT / 1e9
             )));
         }
-    }
-    if let Some(w) = case_warning(&plan, &list)? {
-        note(&format!("crashsim: {w}"));
-    }
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| Error::new(format!("--out {}: {e}", args.out.display())))?;
-    let out: &Path = &args.out;
-    let jobs = args.jobs.map_or_else(
-        || std::thread::available_parallelism().map_or(1, |n| n.get()),
-        |n| n as usize,
-    );
-    let progress = Progress::new(list.len());
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let results: std::sync::Mutex<Vec<Option<Result<Outcome, Error>>>> =
-        std::sync::Mutex::new((0..list.len()).map(|_| None).collect());
-    std::thread::scope(|s| {
-        for _ in 0..jobs.min(list.len()).max(1) {
-            s.spawn(|| loop {
-                let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-                let Some(sc) = list.get(i) else { break };
-                let t0 = std::time::Instant::now();
-                let r = study::run_scenario(&plan, sc, Some(&out.join(format!("{}.csv", sc.id))), None);
-                if let Ok(o) = &r {
-                    progress.finished(&format!(
-                        "{}: v0 = {:.6} m/s, impact {:.6} m/s, max crush {:.4} m, residual {:.1e} ({:.1} s)",
-                        sc.id,
-                        o.resolved.v0,
-                        o.resolved.impact_speed,
-                        o.peaks[0].1.value,
-                        o.energy_residual,
-                        t0.elapsed().as_secs_f64()
-                    ));
-                }
-                results.lock().expect("results")[i] = Some(r);
-            });
+        if let Some(free) = free_bytes(&args.out) {
+            if estimate > free as f64 && !args.force {
+                return Err(Error::new(format!(
+                    "the CSV files of these {} scenarios would take about {:.2} GB, more than the {:.2} GB free where {} is: give --force to run anyway",
+                    list.len(),
+                    estimate / 1e9,
+                    free as f64 / 1e9,
+                    args.out.display()
+                )));
+            }
         }
-    });
+        if let Some(w) = case_warning(&plan, &list)? {
+            note(&format!("crashsim: {w}"));
+        }
+    }
+    let progress = Progress::new(list.len());
+    let opts = crashsim::batch::Options {
+        ssp: &args.system.ssp,
+        controller: args.system.controller.as_deref(),
+        out: &args.out,
+        step: args.step,
+        jobs: args.jobs.map_or_else(
+            || std::thread::available_parallelism().map_or(1, |n| n.get()),
+            |n| n as usize,
+        ),
+        finished: &|line: &str| progress.finished(line),
+    };
+    let result = crashsim::batch::run(&opts, &list, || load(&args.system));
     progress.done();
-    let mut outcomes = Vec::new();
-    for r in results.into_inner().expect("results").into_iter().flatten() {
-        outcomes.push(r?);
-    }
-    for o in &outcomes {
-        write_file(
-            &out.join(format!("{}.ssv", o.scenario.id)),
-            &study::resolved_ssv(o),
-        )?;
-    }
-    let json = serde_json::to_string_pretty(&study::summary_json(&outcomes)).expect("json");
-    write_file(&out.join("summary.json"), &(json + "\n"))?;
-    write_file(&out.join("summary.md"), &study::summary_markdown(&outcomes))?;
-    say(&study::summary_markdown(&outcomes))?;
-    say(&format!(
-        "wrote {}/summary.json, summary.md and one CSV per scenario",
-        out.display()
-    ))
+    result
 }
 
 fn check(args: &SystemArgs) -> Result<(), Error> {
@@ -384,6 +347,9 @@ fn criteria_command(args: &CriteriaArgs) -> Result<(), Error> {
 }
 
 fn main() {
+    if let Some(code) = crashsim::isolate::child_main_if_asked() {
+        std::process::exit(code);
+    }
     crashsim::logging::init();
     let cli = Cli::parse();
     let result = match &cli.command {
