@@ -13,7 +13,10 @@ ships; the cross-check fails, naming the variable, when one reference value is p
 Also, without installing: the references of dist/ match (``crosscheck.check``), and the
 comparison catches a 1 % change of the largest value of every output column of every FMU.
 
-Cost: one venv with fmpy and numpy from PyPI (about 30 s), a few seconds of simulation.
+And ``pip install ./python`` into another fresh venv gives the same package from the source tree.
+
+Cost: two venvs with fmpy and numpy from PyPI (about 30 s each; the source install also
+fetches maturin and runs cargo on the already built crashsim), a few seconds of simulation.
 ``crashsim --version`` is not tested: the Rust master has no ``--version`` yet (its clap-based
 CLI is on another branch); ``crashsim scenarios`` and ``crashsim check`` stand in for it.
 """
@@ -212,3 +215,31 @@ def test_dist_references_match_and_catch_every_1_percent_change(fmu_id):
         bad[i, j] *= 1.01
         problems = crosscheck.compare(names, sim, ref_names, bad, opts["RelTol"])
         assert problems and problems[0].startswith(f"{ref_names[j]}: 1 of"), (ref_names[j], problems)
+
+
+def test_pip_install_of_the_source_tree(tmp_path):
+    """``pip install ./python`` (after ./build.sh): the same package from the source tree, with
+    crashsim compiled by the local Rust toolchain through maturin (a build dependency from PyPI)."""
+    data = ROOT / "python" / "crashsim_fmpy" / "data"
+    assert (data / "vehicle.fmu").is_file(), f"{data} is empty: run ./build.sh"
+    base = Path(getattr(sys, "_base_executable", None) or shutil.which("python3"))
+    venv = tmp_path / "venv"
+    subprocess.run([str(base), "-m", "venv", str(venv)], check=True, timeout=300)
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("PYTHON", "VIRTUAL_ENV"))}
+    r = subprocess.run([str(venv / "bin" / "python"), "-m", "pip", "install", "--quiet", str(ROOT / "python")],
+                       cwd=tmp_path, env=env, capture_output=True, text=True, timeout=1800)
+    assert r.returncode == 0, (r.stdout + r.stderr)[-6000:]
+    outside = tmp_path / "elsewhere"
+    outside.mkdir()
+    r = subprocess.run([str(venv / "bin" / "python"), "-c",
+                        "import crashsim_fmpy as c; print(c.fmu_path('vehicle')); print(c.ssp_path())"],
+                       cwd=outside, env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    for line in r.stdout.split():
+        assert Path(line).is_file() and Path(line).is_relative_to(venv), line
+    r = subprocess.run([str(venv / "bin" / "crashsim-fmpy"), "--list", "--only", "validation"], cwd=outside,
+                       env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0 and json.loads(r.stdout)[0]["id"] == "validation", r.stdout + r.stderr
+    r = subprocess.run([str(venv / "bin" / "crashsim"), "scenarios"], cwd=outside, env=env, capture_output=True,
+                       text=True, timeout=60)
+    assert r.returncode == 0 and "validation" in r.stdout, r.stderr
