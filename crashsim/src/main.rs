@@ -227,6 +227,13 @@ impl Progress {
         }
     }
 
+    /// A scenario ended with an error (reported with the others after the run).
+    fn failed(&self) {
+        if let Some(bar) = &self.0 {
+            bar.inc(1);
+        }
+    }
+
     fn done(&self) {
         if let Some(bar) = &self.0 {
             bar.finish_and_clear();
@@ -309,6 +316,8 @@ fn study(args: &StudyArgs) -> Result<(), Error> {
                         o.energy_residual,
                         t0.elapsed().as_secs_f64()
                     ));
+                } else {
+                    progress.failed();
                 }
                 results.lock().expect("results")[i] = Some(r);
             });
