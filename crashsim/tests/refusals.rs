@@ -495,3 +495,40 @@ fn fmu_archives_are_measured_within_the_same_bounds_before_import() {
         .unwrap();
     }
 }
+
+#[test]
+fn ssp_entries_that_leave_the_folder_or_are_links_are_refused() {
+    let d = tempfile::tempdir().unwrap();
+    let inner = d.path().join("inner");
+    std::fs::create_dir(&inner).unwrap();
+    let p = inner.join("slip.ssp");
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());
+    z.start_file("../../evil.txt", zip::write::SimpleFileOptions::default())
+        .unwrap();
+    z.write_all(b"outside").unwrap();
+    z.finish().unwrap();
+    let e = System::read(&p).unwrap_err().0;
+    assert_names(
+        &e,
+        &[
+            "slip.ssp",
+            "\"../../evil.txt\" points outside the archive's folder",
+        ],
+    );
+    assert!(!d.path().join("evil.txt").exists());
+
+    let p = inner.join("link.ssp");
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());
+    z.add_symlink(
+        "resources/abs.fmu",
+        "/etc/passwd",
+        zip::write::SimpleFileOptions::default(),
+    )
+    .unwrap();
+    z.finish().unwrap();
+    let e = System::read(&p).unwrap_err().0;
+    assert_names(
+        &e,
+        &["link.ssp", "\"resources/abs.fmu\" is a symbolic link"],
+    );
+}
