@@ -247,6 +247,7 @@ impl Progress {
         }
     }
 
+    /// A scenario ended with an error (reported with the others after the run).
     fn done(&self) {
         if let Some(bar) = &self.0 {
             bar.finish_and_clear();
