@@ -247,7 +247,7 @@ impl Progress {
         }
     }
 
-    /// A scenario ended with an error (reported with the others after the run).
+    /// The study has ended: the bar goes.
     fn done(&self) {
         if let Some(bar) = &self.0 {
             bar.finish_and_clear();
