@@ -9,6 +9,8 @@ Main pieces:
 
 * :func:`require_fmu` - fails (never skips) with a hint to run ``./build.sh`` when an FMU is missing.
 * :func:`extracted` - extracts an FMU once per process and reads its model description.
+* :func:`instantiated_slave` - an instantiated plain FMPy ``FMU2Slave`` of an extracted FMU and
+  its value references by name, for the model tests that drive a whole run.
 * :class:`LogCapture` - an ``fmi2CallbackFunctions`` struct whose logger records every message.
 * :class:`Instance` - one FMU instance (an FMPy ``FMU2Slave`` plus a capturing logger) with
   status-returning calls (no exceptions), variable access by name and ``expect_refused`` to check
@@ -108,6 +110,17 @@ def extracted(path) -> Extracted:
     """The FMU extracted into a temporary directory (once per process and FMU build)."""
     path = str(Path(path).resolve())
     return _extract(path, os.path.getmtime(path))
+
+
+def instantiated_slave(unzipdir, instance_name: str):
+    """``(fmu, vr)``: an instantiated FMPy ``FMU2Slave`` of the FMU extracted in ``unzipdir``
+    (the caller frees it) and its value references by variable name."""
+    md = fmpy.read_model_description(unzipdir)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName=instance_name)
+    fmu.instantiate()
+    return fmu, vr
 
 
 # ---- logging --------------------------------------------------------------------------------------

@@ -4,11 +4,9 @@ import os
 
 import numpy as np
 import pytest
-from fmpy import read_model_description
-from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-from fmi_helpers import extracted, require_fmu
+from fmi_helpers import extracted, instantiated_slave, require_fmu
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FMU = os.path.join(ROOT, "dist", "occupant.fmu")
@@ -24,11 +22,7 @@ def unzipped():
 
 def run(unzipped, motion, t_end, h=1e-3, derivatives=True, params=None):
     """Drives the occupant with motion(t) -> (values dict, rates dict); returns output arrays."""
-    md = read_model_description(unzipped)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
-                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="occ")
-    fmu.instantiate()
+    fmu, vr = instantiated_slave(unzipped, "occ")
     try:
         for k, val in (params or {}).items():
             fmu.setReal([vr[k]], [val])

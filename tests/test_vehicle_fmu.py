@@ -4,11 +4,9 @@ import os
 
 import numpy as np
 import pytest
-from fmpy import read_model_description
-from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-from fmi_helpers import extracted, require_fmu
+from fmi_helpers import extracted, instantiated_slave, require_fmu
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FMU = os.path.join(ROOT, "dist", "vehicle.fmu")
@@ -22,11 +20,7 @@ def unzipped():
 
 def run(unzipped, params, t_end, inputs=None, h=1e-3, outputs=("x", "v", "a", "crush", "theta",
         "omega_front", "omega_rear", "energy_residual", "energy_initial", "tyre_load_rear")):
-    md = read_model_description(unzipped)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
-                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="vehicle")
-    fmu.instantiate()
+    fmu, vr = instantiated_slave(unzipped, "vehicle")
     try:
         fmu.setupExperiment(startTime=0.0)
         for k, val in params.items():

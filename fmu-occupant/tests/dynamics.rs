@@ -11,17 +11,6 @@ use occupant::physics::{
     VehicleMotion,
 };
 
-const ZERO: VehicleMotion = VehicleMotion {
-    x: 0.0,
-    v: 0.0,
-    z: 0.0,
-    z_dot: 0.0,
-    z_ddot: 0.0,
-    theta: 0.0,
-    theta_dot: 0.0,
-    theta_ddot: 0.0,
-};
-
 /// Relative energy drift of a free, undamped occupant (belts on as springs, no
 /// damping, vehicle still) over `duration`, measured against the oscillation
 /// energy `E0 + V0 - V_rest` (V_rest: upright, unstretched posture, the minimum of

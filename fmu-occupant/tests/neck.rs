@@ -6,22 +6,12 @@
 mod common;
 
 use common::*;
-use occupant::physics::{Occupant, OccupantParams, VehicleMotion};
+use occupant::physics::{Occupant, OccupantParams};
 
 #[test]
 fn at_rest_the_neck_carries_the_head_weight() {
     let p = OccupantParams::default();
-    let still = VehicleMotion {
-        x: 0.0,
-        v: 0.0,
-        z: 0.0,
-        z_dot: 0.0,
-        z_ddot: 0.0,
-        theta: 0.0,
-        theta_dot: 0.0,
-        theta_ddot: 0.0,
-    };
-    let o = Occupant::new(p.clone(), &still).unwrap().outputs();
+    let o = Occupant::new(p.clone(), &ZERO).unwrap().outputs();
     assert!(
         (o.neck_axial_force + p.m3 * p.gravity).abs() < 1e-9,
         "{o:?}"

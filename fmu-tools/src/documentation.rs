@@ -15,7 +15,7 @@
 //! `cargo run -p fmu-<id> --example <id>-artefacts -- --documentation DIR` writes
 //! `DIR/index.html` (build.sh does, for every FMU it packages).
 
-use fmi2cs::{Causality, Model, VarType};
+use fmi2cs::{Causality, Model};
 use pulldown_cmark::{CowStr, Event, HeadingLevel, Options, Parser, Tag, TagEnd};
 use std::fmt::Write;
 use std::path::Path;
@@ -149,14 +149,6 @@ fn intro(md: &str) -> &str {
     &md[..next_heading(md, 0, 3)]
 }
 
-fn fmt_value(ty: VarType, v: Option<f64>) -> String {
-    match (ty, v) {
-        (_, None) => String::new(),
-        (VarType::Boolean, Some(x)) => (x != 0.0).to_string(),
-        (_, Some(x)) => fmi2cs::xml::num(x),
-    }
-}
-
 const STYLE: &str = "body{font-family:system-ui,sans-serif;max-width:60rem;margin:2rem auto;\
 padding:0 1rem;line-height:1.45;color:#1a1a1a}\
 table{border-collapse:collapse;margin:1rem 0;font-size:.92rem}\
@@ -253,32 +245,19 @@ pub fn index_html<M: Model>(root: &Path) -> Result<String, String> {
         "<h2 id=\"variables\">Variables</h2>\n<p>Value references (vr) are those of the \
                 modelDescription.xml; a master should address variables by name.</p>\n",
     );
-    for (title, causality) in [
+    for (title, rows) in crate::variable_groups::<M>(&[
         ("Inputs", Causality::Input),
         ("Outputs", Causality::Output),
         ("Parameters", Causality::Parameter),
         ("Calculated parameters", Causality::CalculatedParameter),
         ("Local variables", Causality::Local),
-    ] {
-        let rows: Vec<(usize, &fmi2cs::Variable)> = M::variables()
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.causality == causality)
-            .collect();
-        if rows.is_empty() {
-            continue;
-        }
+    ]) {
         let _ = writeln!(
             s,
             "<h3>{title}</h3>\n<table>\n<thead><tr><th>name</th><th>vr</th><th>type</th>\
              <th>variability</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr></thead>\n<tbody>"
         );
         for (vr, v) in rows {
-            let range = if v.min.is_some() || v.max.is_some() {
-                v.range_text()
-            } else {
-                String::new()
-            };
             let _ = writeln!(
                 s,
                 "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
@@ -286,8 +265,8 @@ pub fn index_html<M: Model>(root: &Path) -> Result<String, String> {
                 v.ty.as_str(),
                 v.variability.as_str(),
                 escape(v.unit.unwrap_or("")),
-                escape(&fmt_value(v.ty, v.start)),
-                escape(&range),
+                escape(&crate::fmt_value(v.ty, v.start)),
+                escape(&crate::range_cell(v)),
                 escape(v.description)
             );
         }

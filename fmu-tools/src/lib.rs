@@ -28,12 +28,41 @@ pub struct Artefact {
     pub content: String,
 }
 
-fn fmt_value(ty: VarType, v: Option<f64>) -> String {
+/// A variable's start value as the generated tables show it (`true`/`false` for Booleans).
+pub(crate) fn fmt_value(ty: VarType, v: Option<f64>) -> String {
     match (ty, v) {
         (_, None) => String::new(),
         (VarType::Boolean, Some(x)) => (x != 0.0).to_string(),
         (_, Some(x)) => fmi2cs::xml::num(x),
     }
+}
+
+/// A variable's range as the generated tables show it: empty when it has neither bound.
+pub(crate) fn range_cell(v: &fmi2cs::Variable) -> String {
+    if v.min.is_some() || v.max.is_some() {
+        v.range_text()
+    } else {
+        String::new()
+    }
+}
+
+/// The variables of `M` under each `(title, causality)` of `groups`, in that order, each with
+/// its value reference (its index in [`Model::variables`]); a group with no variable is left out.
+pub(crate) fn variable_groups<M: Model>(
+    groups: &[(&'static str, Causality)],
+) -> Vec<(&'static str, Vec<(usize, &'static fmi2cs::Variable)>)> {
+    groups
+        .iter()
+        .map(|&(title, causality)| {
+            let rows = M::variables()
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.causality == causality)
+                .collect::<Vec<_>>();
+            (title, rows)
+        })
+        .filter(|(_, rows)| !rows.is_empty())
+        .collect()
 }
 
 /// A Markdown document of a model's variables.
@@ -54,19 +83,11 @@ pub fn variables_markdown<M: Model>() -> String {
 /// Tables of a model's inputs, outputs and parameters, under headings of the given level.
 pub fn variable_tables<M: Model>(heading: &str) -> String {
     let mut s = String::new();
-    for (title, causality) in [
+    for (title, rows) in variable_groups::<M>(&[
         ("Inputs", Causality::Input),
         ("Outputs", Causality::Output),
         ("Parameters", Causality::Parameter),
-    ] {
-        let rows: Vec<(usize, &fmi2cs::Variable)> = M::variables()
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.causality == causality)
-            .collect();
-        if rows.is_empty() {
-            continue;
-        }
+    ]) {
         let _ = writeln!(s, "{heading} {title}\n");
         let _ = writeln!(
             s,
@@ -74,11 +95,6 @@ pub fn variable_tables<M: Model>(heading: &str) -> String {
         );
         let _ = writeln!(s, "|---|---|---|---|---|---|---|");
         for (vr, v) in rows {
-            let range = if v.min.is_some() || v.max.is_some() {
-                v.range_text()
-            } else {
-                String::new()
-            };
             let _ = writeln!(
                 s,
                 "| `{}` | {vr} | {} | {} | {} | {} | {} |",
@@ -86,7 +102,7 @@ pub fn variable_tables<M: Model>(heading: &str) -> String {
                 v.ty.as_str(),
                 v.unit.unwrap_or(""),
                 fmt_value(v.ty, v.start),
-                range.replace('|', "\\|"),
+                range_cell(v).replace('|', "\\|"),
                 v.description.replace('|', "\\|")
             );
         }

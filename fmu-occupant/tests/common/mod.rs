@@ -189,6 +189,18 @@ pub fn unit(i: usize) -> Vector3<f64> {
     e
 }
 
+/// The vehicle at the origin, at rest, level, with every derivative zero.
+pub const ZERO: VehicleMotion = VehicleMotion {
+    x: 0.0,
+    v: 0.0,
+    z: 0.0,
+    z_dot: 0.0,
+    z_ddot: 0.0,
+    theta: 0.0,
+    theta_dot: 0.0,
+    theta_ddot: 0.0,
+};
+
 /// Vehicle standing still.
 pub fn still() -> VehicleMotion {
     VehicleMotion::default()
