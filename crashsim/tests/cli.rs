@@ -9,7 +9,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
 mod common;
-use common::{dist_ssp, edit, rewrite_model_description, unpacked, without_variable};
+use common::{
+    dist_ssp, edit, edit_controller_guid, rewrite_model_description, unpacked, without_variable,
+};
 
 /// `crashsim ARGS` (quiet FMU logging), its output.
 fn crashsim(args: &[&str]) -> Output {
@@ -388,13 +390,7 @@ fn a_bar_in_a_title_does_not_break_summary_md() {
 #[test]
 fn check_refuses_an_edited_guid() {
     let d = unpacked();
-    let fmu = d.path().join("resources/abs.fmu");
-    let tmp = d.path().join("abs-edited.fmu");
-    rewrite_model_description(&fmu, &tmp, |md| {
-        let at = md.find("guid=\"").expect("a guid") + 6;
-        format!("{}0{}", &md[..at], &md[at + 1..])
-    });
-    std::fs::rename(&tmp, &fmu).unwrap();
+    edit_controller_guid(d.path());
     let o = crashsim(&["check", "--ssp", d.path().to_str().unwrap()]);
     assert_refused(&o, 1, &["component controller", "fmi2Instantiate failed"]);
 }
@@ -488,13 +484,7 @@ fn an_id_too_long_for_a_file_name_is_refused() {
 #[test]
 fn a_closed_stderr_is_no_panic_even_in_the_fmu_logger() {
     let d = unpacked();
-    let fmu = d.path().join("resources/abs.fmu");
-    let tmp = d.path().join("abs-edited.fmu");
-    rewrite_model_description(&fmu, &tmp, |md| {
-        let at = md.find("guid=\"").expect("a guid") + 6;
-        format!("{}0{}", &md[..at], &md[at + 1..])
-    });
-    std::fs::rename(&tmp, &fmu).unwrap();
+    edit_controller_guid(d.path());
     // The FMU logs an error at fmi2Instantiate; the reader of stderr is gone.
     let mut child = Command::new(env!("CARGO_BIN_EXE_crashsim"))
         .args(["check", "--ssp", d.path().to_str().unwrap()])

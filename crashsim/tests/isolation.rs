@@ -67,14 +67,7 @@ fn an_fmu_error_fails_only_its_scenario_and_is_named() {
     let p = Place::new();
     let a = short(&p.scen(), "a", 1);
     // In range, but the vehicle refuses the pair when it initializes.
-    let bad = scenario_file(
-        &p.scen(),
-        "b",
-        2,
-        0.0,
-        0.05,
-        r#"{"vehicle": {"actuator_fade": 0.2}}"#,
-    );
+    let bad = short_with(&p.scen(), "b", 2, r#"{"vehicle": {"actuator_fade": 0.2}}"#);
     let o = run(p.study("results", &[a, bad], 2, &[]));
     assert_eq!(o.status.code(), Some(1));
     let err = stderr(&o);

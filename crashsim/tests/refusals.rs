@@ -3,37 +3,16 @@
 //! Also: an output that is not a number, and the bounds of the `.ssp` extraction.
 //! Uses the packaged `dist/crash.ssp` (run `./build.sh` first).
 
+mod common;
+
+use common::{dist_ssp, edit, unpacked};
 use crashsim::cosim::{self, Override, Plan, Settings};
 use crashsim::ssd::{System, Value};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-fn dist_ssp() -> PathBuf {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../dist/crash.ssp");
-    assert!(
-        p.exists(),
-        "{} is missing: run ./build.sh first",
-        p.display()
-    );
-    p
-}
-
-/// The packaged system unzipped into a temporary folder (System::read takes folders too).
-fn unpacked() -> tempfile::TempDir {
-    let dir = tempfile::tempdir().unwrap();
-    let f = std::fs::File::open(dist_ssp()).unwrap();
-    zip::ZipArchive::new(f)
-        .unwrap()
-        .extract(dir.path())
-        .unwrap();
-    dir
-}
-
 fn edit_ssd(dir: &Path, from: &str, to: &str) {
-    let p = dir.join("SystemStructure.ssd");
-    let text = std::fs::read_to_string(&p).unwrap();
-    assert!(text.contains(from), "the SSD has no {from:?}");
-    std::fs::write(&p, text.replacen(from, to, 1)).unwrap();
+    edit(&dir.join("SystemStructure.ssd"), from, to);
 }
 
 fn plan_error(dir: &Path) -> String {

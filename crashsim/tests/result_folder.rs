@@ -118,14 +118,7 @@ fn a_symlink_in_out_is_not_followed() {
 fn a_refused_scenario_leaves_the_earlier_set_byte_identical() {
     let p = Place::new();
     let before = earlier_set(&p);
-    let typo = scenario_file(
-        &p.scen(),
-        "b",
-        2,
-        0.0,
-        0.05,
-        r#"{"vehicle": {"mu_peakk": 0.8}}"#,
-    );
+    let typo = short_with(&p.scen(), "b", 2, r#"{"vehicle": {"mu_peakk": 0.8}}"#);
     let o = run(p.study("results", &[short(&p.scen(), "a", 1), typo], 2, &[]));
     assert!(!o.status.success());
     assert_names(&stderr(&o), &["scenario b", "mu_peakk"]);

@@ -57,6 +57,18 @@ pub fn rewrite_model_description(src: &Path, out: &Path, f: impl Fn(String) -> S
     z.finish().unwrap();
 }
 
+/// Changes the first character of the guid in the modelDescription of the unpacked system's
+/// controller FMU (`dir/resources/abs.fmu`), in place.
+pub fn edit_controller_guid(dir: &Path) {
+    let fmu = dir.join("resources/abs.fmu");
+    let tmp = dir.join("abs-edited.fmu");
+    rewrite_model_description(&fmu, &tmp, |md| {
+        let at = md.find("guid=\"").expect("a guid") + 6;
+        format!("{}0{}", &md[..at], &md[at + 1..])
+    });
+    std::fs::rename(&tmp, &fmu).unwrap();
+}
+
 /// The text without its `<ScalarVariable name="NAME" ...>...</ScalarVariable>`.
 pub fn without_variable(md: &str, name: &str) -> String {
     let start = md

@@ -44,7 +44,12 @@ pub fn scenario_file(
 
 /// A short scenario: `case`, the barrier at t = 0, 0.05 s after the impact (51 rows).
 pub fn short(dir: &Path, id: &str, case: i32) -> PathBuf {
-    scenario_file(dir, id, case, 0.0, 0.05, "{}")
+    short_with(dir, id, case, "{}")
+}
+
+/// A short scenario (as [`short`]) with `parameters` (a JSON object).
+pub fn short_with(dir: &Path, id: &str, case: i32, parameters: &str) -> PathBuf {
+    scenario_file(dir, id, case, 0.0, 0.05, parameters)
 }
 
 /// A scenario that takes seconds: 1.5 s of ABS braking before the impact (an initial-speed
