@@ -340,48 +340,17 @@ impl Drop for Traced<'_> {
     }
 }
 
+/// The instance's method of the same name, recorded as `Call::$call` ([`Traced::call`]).
+macro_rules! traced_call {
+    ($unit:ident, $call:ident, $method:ident($($arg:ident),*)) => {
+        $unit.call(Call::$call, |u| u.$method($($arg),*))
+    };
+}
+
 impl Unit for Traced<'_> {
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
         self.time = start;
         self.call(Call::SetupExperiment, |u| u.setup_experiment(start, stop))
-    }
-    fn enter_initialization_mode(&mut self) -> Result<(), Error> {
-        self.call(Call::EnterInitializationMode, |u| {
-            u.enter_initialization_mode()
-        })
-    }
-    fn exit_initialization_mode(&mut self) -> Result<(), Error> {
-        self.call(Call::ExitInitializationMode, |u| {
-            u.exit_initialization_mode()
-        })
-    }
-    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
-        self.call(Call::SetReal, |u| u.set_real(vrs, values))
-    }
-    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
-        self.call(Call::SetInteger, |u| u.set_integer(vrs, values))
-    }
-    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
-        self.call(Call::SetBoolean, |u| u.set_boolean(vrs, values))
-    }
-    fn set_real_input_derivatives(
-        &mut self,
-        vrs: &[u32],
-        orders: &[i32],
-        values: &[f64],
-    ) -> Result<(), Error> {
-        self.call(Call::SetRealInputDerivatives, |u| {
-            u.set_real_input_derivatives(vrs, orders, values)
-        })
-    }
-    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
-        self.call(Call::GetReal, |u| u.get_real(vrs, values))
-    }
-    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
-        self.call(Call::GetInteger, |u| u.get_integer(vrs, values))
-    }
-    fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
-        self.call(Call::GetBoolean, |u| u.get_boolean(vrs, values))
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
         trace::enter(self.index, Call::DoStep, t);
@@ -393,9 +362,7 @@ impl Unit for Traced<'_> {
         }
         r
     }
-    fn terminate(&mut self) -> Result<(), Error> {
-        self.call(Call::Terminate, |u| u.terminate())
-    }
+    crate::unit::unit_calls!(traced_call);
 }
 
 /// Settings of the process a child runs in: it dies with its parent and writes no core file.

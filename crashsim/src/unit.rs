@@ -49,47 +49,69 @@ pub trait Unit {
     fn terminate(&mut self) -> Result<(), Error>;
 }
 
+/// The [`Unit`] methods that a wrapper passes on one to one, written once: each expands to
+/// `$via!(self, Call, method(arguments))`, where `Call` is the method's
+/// [`crate::isolate::Call`] variant name (a trace records it). `setup_experiment` and
+/// `do_step` are left to each impl.
+macro_rules! unit_calls {
+    ($via:ident) => {
+        fn enter_initialization_mode(&mut self) -> Result<(), $crate::Error> {
+            $via!(self, EnterInitializationMode, enter_initialization_mode())
+        }
+        fn exit_initialization_mode(&mut self) -> Result<(), $crate::Error> {
+            $via!(self, ExitInitializationMode, exit_initialization_mode())
+        }
+        fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), $crate::Error> {
+            $via!(self, SetReal, set_real(vrs, values))
+        }
+        fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), $crate::Error> {
+            $via!(self, SetInteger, set_integer(vrs, values))
+        }
+        fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), $crate::Error> {
+            $via!(self, SetBoolean, set_boolean(vrs, values))
+        }
+        fn set_real_input_derivatives(
+            &mut self,
+            vrs: &[u32],
+            orders: &[i32],
+            values: &[f64],
+        ) -> Result<(), $crate::Error> {
+            $via!(
+                self,
+                SetRealInputDerivatives,
+                set_real_input_derivatives(vrs, orders, values)
+            )
+        }
+        fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), $crate::Error> {
+            $via!(self, GetReal, get_real(vrs, values))
+        }
+        fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), $crate::Error> {
+            $via!(self, GetInteger, get_integer(vrs, values))
+        }
+        fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), $crate::Error> {
+            $via!(self, GetBoolean, get_boolean(vrs, values))
+        }
+        fn terminate(&mut self) -> Result<(), $crate::Error> {
+            $via!(self, Terminate, terminate())
+        }
+    };
+}
+pub(crate) use unit_calls;
+
+/// An instance's own method of the same name.
+macro_rules! instance_call {
+    ($unit:ident, $call:ident, $method:ident($($arg:ident),*)) => {
+        Instance::$method($unit, $($arg),*)
+    };
+}
+
 /// An FMU instance is a unit: each call is the FMI call of the same name, through the C ABI.
 impl Unit for Instance<'_> {
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
         Instance::setup_experiment(self, start, stop)
     }
-    fn enter_initialization_mode(&mut self) -> Result<(), Error> {
-        Instance::enter_initialization_mode(self)
-    }
-    fn exit_initialization_mode(&mut self) -> Result<(), Error> {
-        Instance::exit_initialization_mode(self)
-    }
-    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
-        Instance::set_real(self, vrs, values)
-    }
-    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
-        Instance::set_integer(self, vrs, values)
-    }
-    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
-        Instance::set_boolean(self, vrs, values)
-    }
-    fn set_real_input_derivatives(
-        &mut self,
-        vrs: &[u32],
-        orders: &[i32],
-        values: &[f64],
-    ) -> Result<(), Error> {
-        Instance::set_real_input_derivatives(self, vrs, orders, values)
-    }
-    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
-        Instance::get_real(self, vrs, values)
-    }
-    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
-        Instance::get_integer(self, vrs, values)
-    }
-    fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
-        Instance::get_boolean(self, vrs, values)
-    }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
         Instance::do_step(self, t, h)
     }
-    fn terminate(&mut self) -> Result<(), Error> {
-        Instance::terminate(self)
-    }
+    unit_calls!(instance_call);
 }
