@@ -95,7 +95,14 @@ fn an_fmu_error_fails_only_its_scenario_and_is_named() {
     assert!(s["a"]["max_crush_m"]["value"].as_f64().unwrap() > 0.1);
     assert_eq!(
         names(&p.path("results")),
-        ["a.csv", "a.ssv", "summary.json", "summary.md"]
+        [
+            "a.csv",
+            "a.ssv",
+            "a_10khz.csv",
+            "isomme",
+            "summary.json",
+            "summary.md"
+        ]
     );
     let md = std::fs::read_to_string(p.path("results/summary.md")).unwrap();
     assert_names(&md, &["Failed scenarios", "`b`", "actuator_fade"]);

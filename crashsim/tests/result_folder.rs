@@ -7,7 +7,8 @@ mod runs;
 
 use runs::*;
 
-/// An earlier complete result set in `results` (scenarios a and b), and its snapshot.
+/// An earlier complete result set in `results` (scenarios a and b: CSV, parameter set, criteria
+/// run and ISO-MME data set each, and the summaries), and its snapshot.
 fn earlier_set(p: &Place) -> std::collections::BTreeMap<std::path::PathBuf, Vec<u8>> {
     let (a, b) = (short(&p.scen(), "a", 1), short(&p.scen(), "b", 2));
     let o = run(p.study("results", &[a, b], 2, &[]));
@@ -18,8 +19,11 @@ fn earlier_set(p: &Place) -> std::collections::BTreeMap<std::path::PathBuf, Vec<
         [
             "a.csv",
             "a.ssv",
+            "a_10khz.csv",
             "b.csv",
             "b.ssv",
+            "b_10khz.csv",
+            "isomme",
             "summary.json",
             "summary.md"
         ]
@@ -141,7 +145,15 @@ fn a_folder_with_other_folders_is_refused_untouched_and_loose_files_are_kept() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(
         names(&p.path("mine")),
-        ["a.csv", "a.ssv", "notes.txt", "summary.json", "summary.md"]
+        [
+            "a.csv",
+            "a.ssv",
+            "a_10khz.csv",
+            "isomme",
+            "notes.txt",
+            "summary.json",
+            "summary.md"
+        ]
     );
     assert_eq!(
         std::fs::read_to_string(p.path("mine/notes.txt")).unwrap(),
