@@ -306,9 +306,12 @@ fn c_path(p: &Path) -> Result<CString, Error> {
 /// renamed to `out`; `new`'s path then holds the old set either way.
 fn exchange(new: &Path, out: &Path) -> Result<(), Error> {
     let (a, b) = (c_path(new)?, c_path(out)?);
+    // The system call, not glibc's renameat2 wrapper: that wrapper came with GLIBC 2.28, and the
+    // shipped crashsim links against GLIBC 2.17 (the kernel has had the call since 3.15).
     // SAFETY: two valid C strings; renameat2 only reads them.
     let r = unsafe {
-        libc::renameat2(
+        libc::syscall(
+            libc::SYS_renameat2,
             libc::AT_FDCWD,
             a.as_ptr(),
             libc::AT_FDCWD,
