@@ -47,7 +47,8 @@ fn written_by_a_study(name: &OsStr, is_dir: bool) -> bool {
         return false;
     };
     if is_dir {
-        return name == "figures";
+        // figures/: the plotting script's; isomme/: the criteria run's ISO-MME data sets.
+        return name == "figures" || name == "isomme";
     }
     name == "summary.json"
         || name == "summary.md"

@@ -181,7 +181,8 @@ fn two_scenarios_with_one_id_are_refused_before_any_run() {
     .unwrap();
     let o = run(p.study("results", &[one, other], 2, &[]));
     assert!(!o.status.success());
-    assert_names(&stderr(&o), &["scenario id a is given twice"]);
+    // The command line refuses the list before the batch's own check would (part B's message).
+    assert_names(&stderr(&o), &["two scenarios have the id \"a\""]);
     assert_eq!(snapshot(&p.path("results")), before);
     p.assert_clean(&["results"]);
 }
