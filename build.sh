@@ -194,6 +194,7 @@ references() {
     log "cross-check references (dist/<id>_ref.csv, _ref.opt, _in.csv)"
     local fmus=()
     for id in "${FMUS[@]}"; do fmus+=("dist/$id.fmu"); done
+    rm -f dist/*_ref.csv dist/*_ref.opt dist/*_in.csv
     PYTHONPATH="$ROOT/python" "$PY" -m crashsim_fmpy.crosscheck make --ssp dist/crash.ssp --out dist "${fmus[@]}"
 }
 
@@ -207,7 +208,7 @@ wheel() {
     mkdir -p "$data"
     for id in "${FMUS[@]}"; do
         cp "dist/$id.fmu" "dist/${id}_ref.csv" "dist/${id}_ref.opt" "$data/"
-        [[ -f dist/${id}_in.csv ]] && cp "dist/${id}_in.csv" "$data/"
+        if [[ -f dist/${id}_in.csv ]]; then cp "dist/${id}_in.csv" "$data/"; fi
     done
     cp dist/crash.ssp "$data/"
     target/release/crashsim scenarios > "$data/scenarios.json"
