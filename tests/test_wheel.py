@@ -17,8 +17,8 @@ And ``pip install ./python`` into another fresh venv gives the same package from
 
 Cost: two venvs with fmpy and numpy from PyPI (about 30 s each; the source install also
 fetches maturin and runs cargo on the already built crashsim), a few seconds of simulation.
-``crashsim --version`` is not tested: the Rust master has no ``--version`` yet (its clap-based
-CLI is on another branch); ``crashsim scenarios`` and ``crashsim check`` stand in for it.
+The installed ``crashsim`` answers ``--version`` with the package's version, checks the installed
+system and prints the scenarios the wheel ships.
 """
 
 from __future__ import annotations
@@ -152,6 +152,9 @@ def test_the_installed_package_has_its_fmus_and_ssp(installed):
 
 def test_the_installed_crashsim_checks_the_installed_system(installed):
     work, bin_, _, env = installed
+    r = subprocess.run([str(bin_ / "crashsim"), "--version"], cwd=work, env=env, capture_output=True,
+                       text=True, timeout=60)
+    assert r.returncode == 0 and r.stdout.strip() == "crashsim 0.1.0", r.stdout + r.stderr
     ssp = venv_python(installed, "import crashsim_fmpy; print(crashsim_fmpy.ssp_path())").strip()
     r = subprocess.run([str(bin_ / "crashsim"), "check", "--ssp", ssp], cwd=work, env=env, capture_output=True,
                        text=True, timeout=300)
