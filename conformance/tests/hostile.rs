@@ -41,6 +41,15 @@ fn witnessed(id: &str, n: usize, body: impl Fn(&'static Fmu, &mut Witness)) {
     w.assert_matches(&reference);
 }
 
+/// A non-finite value as the layer's messages write it (`NaN`, `inf`, `-inf`).
+fn shown(x: f64) -> String {
+    if x.is_nan() {
+        "NaN".to_string()
+    } else {
+        format!("{x}")
+    }
+}
+
 /// Asserts a refusal, records the row and checks that nothing else changed.
 #[track_caller]
 fn refused(inst: &Inst, case: &str, st: i32, frags: &[&str]) {
@@ -513,11 +522,7 @@ fn non_finite_values_are_refused_for_every_input_and_parameter() {
         {
             for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
                 let st = inst.set_real(&[v.vr], &[x]);
-                let shown = if x.is_nan() {
-                    "NaN".to_string()
-                } else {
-                    format!("{x}")
-                };
+                let shown = shown(x);
                 let msg = format!("fmi2SetReal: {} = {shown} is not a finite number", v.name);
                 let r = expect_refused(&inst, st, ERROR, &[&msg]);
                 if v.vr == fmu.md.inputs(VarType::Real).next().unwrap().vr
@@ -552,11 +557,7 @@ fn non_finite_values_are_refused_for_every_input_and_parameter() {
         let before = inst.fingerprint();
         for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             let st = inst.set_real(&[u.vr], &[x]);
-            let shown = if x.is_nan() {
-                "NaN".to_string()
-            } else {
-                format!("{x}")
-            };
+            let shown = shown(x);
             let msg = format!("fmi2SetReal: {} = {shown} is not a finite number", u.name);
             refused(
                 &inst,
