@@ -50,6 +50,18 @@ fn shown(x: f64) -> String {
     }
 }
 
+/// After refused calls: the instance is as it was (`before`, its fingerprint) and still steps.
+#[track_caller]
+fn unchanged_and_steps(inst: &mut Inst, before: &Option<Vec<u8>>, fmu: &Fmu) {
+    assert_eq!(
+        &inst.fingerprint(),
+        before,
+        "{}: a refused call changed the instance",
+        fmu.id
+    );
+    inst.step_ok(fmu.md.step_size);
+}
+
 /// Asserts a refusal, records the row and checks that nothing else changed.
 #[track_caller]
 fn refused(inst: &Inst, case: &str, st: i32, frags: &[&str]) {
@@ -367,13 +379,7 @@ fn null_arrays_with_nonzero_counts_are_refused_for_every_array_argument() {
             );
             assert_eq!(inst.free_state(&mut s), OK);
         }
-        assert_eq!(
-            inst.fingerprint(),
-            before,
-            "{}: a refused call changed the instance",
-            fmu.id
-        );
-        inst.step_ok(fmu.md.step_size);
+        unchanged_and_steps(&mut inst, &before, fmu);
     });
 }
 
@@ -1142,13 +1148,7 @@ fn type_mismatch(id: &str) {
             }
             w.step();
         }
-        assert_eq!(
-            inst.fingerprint(),
-            before,
-            "{}: a refused call changed the instance",
-            fmu.id
-        );
-        inst.step_ok(fmu.md.step_size);
+        unchanged_and_steps(&mut inst, &before, fmu);
     });
 }
 
