@@ -65,13 +65,12 @@ impl Model for VehicleFmu {
 
     fn step(&mut self, io: &Io, _t: f64, h: f64) -> Result<(), String> {
         self.vehicle.advance(&Inputs::read(io, Vars::INPUTS), h);
-        let o = self.vehicle.outputs();
-        if !(o.x.is_finite() && o.v.is_finite() && o.theta.is_finite() && o.z.is_finite()) {
+        // The integrated state alone (the outputs are computed once, when the layer asks).
+        let ([x, z, theta], [v, ..]) = self.vehicle.body_state();
+        if !(x.is_finite() && v.is_finite() && theta.is_finite() && z.is_finite()) {
             return Err(format!(
-                "the state is no longer finite at t = {} (x = {}, v = {})",
-                self.vehicle.time(),
-                o.x,
-                o.v
+                "the state is no longer finite at t = {} (x = {x}, v = {v})",
+                self.vehicle.time()
             ));
         }
         Ok(())

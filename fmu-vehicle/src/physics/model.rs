@@ -450,6 +450,11 @@ impl Vehicle {
         self.time
     }
 
+    /// Body position `[x, z, θ]` (m, m, rad) and velocity `[v, ż, θ̇]`, the integrated state.
+    pub fn body_state(&self) -> ([f64; 3], [f64; 3]) {
+        (self.pos, self.vel)
+    }
+
     fn velocities(&self) -> [f64; 5] {
         [
             self.vel[0],
