@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="occupant" guid="{2ce4175e-f2fe-4f08-af52-a1ff3c99fff1}" description="Three-mass occupant (lower body, middle body, head and neck) on a two-spring seat belt, driven by the vehicle motion" author="crash co-simulation FMUs project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2cs 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="occupant" guid="{218cf01d-b60e-d944-b69d-4aaed48f7bd2}" description="Three-mass occupant (lower body, middle body, head and neck) on a two-spring seat belt, driven by the vehicle motion" author="crash co-simulation FMUs project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2cs 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="occupant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
@@ -57,185 +57,188 @@
       <Real unit="rad/s2" start="0"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="x1" valueReference="8" description="Lower-body absolute longitudinal position" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="a" valueReference="8" description="Vehicle CG longitudinal acceleration (forward positive; drives the occupant)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="x1_dot" valueReference="9" description="Lower-body velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 11 -->
-    <ScalarVariable name="x1_ddot" valueReference="10" description="Lower-body acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 12 -->
-    <ScalarVariable name="theta2" valueReference="11" description="Middle-body angle from the vertical (forward positive)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 13 -->
-    <ScalarVariable name="theta2_dot" valueReference="12" description="Middle-body angular rate" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 14 -->
-    <ScalarVariable name="theta2_ddot" valueReference="13" description="Middle-body angular acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
-    </ScalarVariable>
-    <!-- index 15 -->
-    <ScalarVariable name="theta3" valueReference="14" description="Upper-body (head and neck) angle from the vertical (forward positive)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 16 -->
-    <ScalarVariable name="theta3_dot" valueReference="15" description="Upper-body angular rate" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 17 -->
-    <ScalarVariable name="theta3_ddot" valueReference="16" description="Upper-body angular acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
-    </ScalarVariable>
-    <!-- index 18 -->
-    <ScalarVariable name="neck_angle" valueReference="17" description="Relative angle theta3 - theta2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 19 -->
-    <ScalarVariable name="neck_angle_ddot" valueReference="18" description="Relative angular acceleration theta3'' - theta2''" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
-    </ScalarVariable>
-    <!-- index 20 -->
-    <ScalarVariable name="lower_body_displacement" valueReference="19" description="Lower-body displacement relative to the vehicle, x1 - x (the lower belt stretch)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x1" valueReference="9" description="Lower-body absolute longitudinal position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="x1_dot" valueReference="10" description="Lower-body velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="x1_ddot" valueReference="11" description="Lower-body acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="theta2" valueReference="12" description="Middle-body angle from the vertical (forward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="theta2_dot" valueReference="13" description="Middle-body angular rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="theta2_ddot" valueReference="14" description="Middle-body angular acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="theta3" valueReference="15" description="Upper-body (head and neck) angle from the vertical (forward positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="theta3_dot" valueReference="16" description="Upper-body angular rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="theta3_ddot" valueReference="17" description="Upper-body angular acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="neck_angle" valueReference="18" description="Relative angle theta3 - theta2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="neck_angle_ddot" valueReference="19" description="Relative angular acceleration theta3'' - theta2''" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="upper_belt_stretch" valueReference="20" description="Upper belt stretch (eq 22b)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lower_body_displacement" valueReference="20" description="Lower-body displacement relative to the vehicle, x1 - x (the lower belt stretch)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="head_displacement" valueReference="21" description="Forward travel of the upper-body CG relative to the vehicle CG translation since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="upper_belt_stretch" valueReference="21" description="Upper belt stretch (eq 22b)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="belt_force_lower" valueReference="22" description="Lower belt spring + damper force, positive when restraining" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="head_displacement" valueReference="22" description="Forward travel of the upper-body CG relative to the vehicle CG translation since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="belt_force_upper" valueReference="23" description="Upper belt spring + damper force, positive when restraining" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="belt_force_lower" valueReference="23" description="Lower belt spring + damper force, positive when restraining" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="head_acceleration" valueReference="24" description="Resultant absolute acceleration of the upper-body CG (vehicle heave included, gravity not)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="belt_force_upper" valueReference="24" description="Upper belt spring + damper force, positive when restraining" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="chest_acceleration" valueReference="25" description="Resultant absolute acceleration of the middle-body CG (vehicle heave included, gravity not)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="head_acceleration" valueReference="25" description="Resultant absolute acceleration of the upper-body CG (vehicle heave included, gravity not)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="energy_kinetic" valueReference="26" description="Occupant kinetic energy E (eq 20, corrected)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+    <ScalarVariable name="chest_acceleration" valueReference="26" description="Resultant absolute acceleration of the middle-body CG (vehicle heave included, gravity not)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="energy_potential" valueReference="27" description="Occupant potential energy V (eq 21, heave included)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy_kinetic" valueReference="27" description="Occupant kinetic energy E (eq 20, corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="energy_dissipated" valueReference="28" description="Energy dissipated in the belt dampers since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy_potential" valueReference="28" description="Occupant potential energy V (eq 21, heave included)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="neck_moment" valueReference="29" description="Neck moment: the pivot-2 spring moment k_r23 (theta3 - theta2), flexion (head forward) positive" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="energy_dissipated" valueReference="29" description="Energy dissipated in the belt dampers since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="neck_axial_force" valueReference="30" description="Axial force of the neck on the head-neck mass at pivot 2, tension positive (gravity included)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="neck_moment" valueReference="30" description="Neck moment: the pivot-2 spring moment k_r23 (theta3 - theta2), flexion (head forward) positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="neck_shear_force" valueReference="31" description="Shear force of the neck on the head-neck mass at pivot 2, perpendicular to its axis, forward positive" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="neck_axial_force" valueReference="31" description="Axial force of the neck on the head-neck mass at pivot 2, tension positive (gravity included)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="m1" valueReference="32" description="Lower-body mass, legs and pelvis (paper, secondary impact data)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.001" max="500" start="26.68"/>
+    <ScalarVariable name="neck_shear_force" valueReference="32" description="Shear force of the neck on the head-neck mass at pivot 2, perpendicular to its axis, forward positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="m2" valueReference="33" description="Middle-body mass, abdomen, thorax, arms (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.001" max="500" start="46.06"/>
+    <ScalarVariable name="m1" valueReference="33" description="Lower-body mass, legs and pelvis (paper, secondary impact data)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="500" start="26.68"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="m3" valueReference="34" description="Upper-body mass, neck and head (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.001" max="100" start="5.52"/>
+    <ScalarVariable name="m2" valueReference="34" description="Middle-body mass, abdomen, thorax, arms (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="500" start="46.06"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="k_r12" valueReference="35" description="Rotational stiffness of pivot 1, acts on theta2 - theta (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="0" max="1000000" start="280"/>
+    <ScalarVariable name="m3" valueReference="35" description="Upper-body mass, neck and head (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="100" start="5.52"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="k_r23" valueReference="36" description="Rotational stiffness of pivot 2, acts on theta3 - theta2 (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" min="0" max="1000000" start="200"/>
+    <ScalarVariable name="k_r12" valueReference="36" description="Rotational stiffness of pivot 1, acts on theta2 - theta (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" max="1000000" start="280"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="l1" valueReference="37" description="Vehicle CG to lower-body CG (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="3" start="0.3"/>
+    <ScalarVariable name="k_r23" valueReference="37" description="Rotational stiffness of pivot 2, acts on theta3 - theta2 (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" min="0" max="1000000" start="200"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="l2" valueReference="38" description="Middle-body length, CG at mid-length (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="2" start="0.427"/>
+    <ScalarVariable name="l1" valueReference="38" description="Vehicle CG to lower-body CG (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="3" start="0.3"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="l3" valueReference="39" description="Upper-body length, CG at mid-length (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="2" start="0.24"/>
+    <ScalarVariable name="l2" valueReference="39" description="Middle-body length, CG at mid-length (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="2" start="0.427"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="l4" valueReference="40" description="Lever arm of the upper belt on the middle body, eq 22b (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="2" start="0.3"/>
+    <ScalarVariable name="l3" valueReference="40" description="Upper-body length, CG at mid-length (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="2" start="0.24"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="l5" valueReference="41" description="Vehicle CG to the upper belt anchor (paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="3" start="0.35"/>
+    <ScalarVariable name="l4" valueReference="41" description="Lever arm of the upper belt on the middle body, eq 22b (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="2" start="0.3"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="beta" valueReference="42" description="Angle from the vertical to the line vehicle CG - lower-body CG (project default 60 deg: lower body 0.26 m behind, 0.15 m above the CG)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="1.0471975511965976"/>
+    <ScalarVariable name="l5" valueReference="42" description="Vehicle CG to the upper belt anchor (paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="3" start="0.35"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="gamma" valueReference="43" description="Angle from the vertical to the line vehicle CG - upper belt anchor (project default 30 deg: anchor 0.30 m above, 0.175 m behind the CG)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0.5235987755982988"/>
+    <ScalarVariable name="beta" valueReference="43" description="Angle from the vertical to the line vehicle CG - lower-body CG (project default 60 deg: lower body 0.26 m behind, 0.15 m above the CG)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="1.0471975511965976"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="belt_stiffness_total" valueReference="44" description="Total seat-belt stiffness, lower + upper (paper: 98.1 kN/m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" max="100000000" start="98100"/>
+    <ScalarVariable name="gamma" valueReference="44" description="Angle from the vertical to the line vehicle CG - upper belt anchor (project default 30 deg: anchor 0.30 m above, 0.175 m behind the CG)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="belt_upper_share" valueReference="45" description="Share of stiffness and damping in the upper belt (paper: upper:lower = 2:3)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.4"/>
+    <ScalarVariable name="belt_stiffness_total" valueReference="45" description="Total seat-belt stiffness, lower + upper (paper: 98.1 kN/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" max="100000000" start="98100"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="belt_damping_ratio" valueReference="46" description="Belt damping ratio: c_total = 2 ratio sqrt(k_total (m1+m2+m3)) (paper: 20 %, read as a damping ratio)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="10" start="0.2"/>
+    <ScalarVariable name="belt_upper_share" valueReference="46" description="Share of stiffness and damping in the upper belt (paper: upper:lower = 2:3)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.4"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="slack_lower" valueReference="47" description="Lower belt slack (paper: zero)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="0.5" start="0"/>
+    <ScalarVariable name="belt_damping_ratio" valueReference="47" description="Belt damping ratio: c_total = 2 ratio sqrt(k_total (m1+m2+m3)) (paper: 20 %, read as a damping ratio)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="10" start="0.2"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="slack_upper" valueReference="48" description="Upper belt slack (paper: zero)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="slack_lower" valueReference="48" description="Lower belt slack (paper: zero)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="cg_height" valueReference="49" description="Vehicle CG height above the road; only the level of V (paper: 0.452 m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="5" start="0.452"/>
+    <ScalarVariable name="slack_upper" valueReference="49" description="Upper belt slack (paper: zero)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="gravity" valueReference="50" description="Gravitational acceleration (project default)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" max="100" start="9.81"/>
+    <ScalarVariable name="cg_height" valueReference="50" description="Vehicle CG height above the road; only the level of V (paper: 0.452 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="5" start="0.452"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="internal_step" valueReference="51" description="Internal central-difference step; must also satisfy internal_step * omega_max &lt;= 1 (project default 1e-5 s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gravity" valueReference="51" description="Gravitational acceleration (project default)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" max="100" start="9.81"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="internal_step" valueReference="52" description="Internal central-difference step; must also satisfy internal_step * omega_max &lt;= 1 (project default 1e-5 s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-9" max="0.01" start="1e-5"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="9"/>
       <Unknown index="10"/>
       <Unknown index="11"/>
       <Unknown index="12"/>
@@ -259,9 +262,9 @@
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
+      <Unknown index="33"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="9"/>
       <Unknown index="10"/>
       <Unknown index="11"/>
       <Unknown index="12"/>
@@ -285,6 +288,7 @@
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
+      <Unknown index="33"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

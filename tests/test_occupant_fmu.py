@@ -11,7 +11,7 @@ from fmi_helpers import extracted, instantiated_slave, require_fmu
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FMU = os.path.join(ROOT, "dist", "occupant.fmu")
 
-MOTION = ["x", "v", "z", "z_dot", "z_ddot", "theta", "theta_dot", "theta_ddot"]
+MOTION = ["x", "v", "z", "z_dot", "z_ddot", "theta", "theta_dot", "theta_ddot", "a"]
 
 
 @pytest.fixture(scope="module")
@@ -20,16 +20,19 @@ def unzipped():
     return extracted(require_fmu(FMU)).unzipdir
 
 
-def run(unzipped, motion, t_end, h=1e-3, derivatives=True, params=None):
-    """Drives the occupant with motion(t) -> (values dict, rates dict); returns output arrays."""
+def run(unzipped, motion, t_end, h=1e-3, derivatives=True, params=None, propagate=True):
+    """Drives the occupant with motion(t) -> (values dict, rates dict); returns output arrays.
+    With propagate=False the inputs keep their start values (0) until the first step, as FMPy's
+    simulate_ssp leaves them."""
     fmu, vr = instantiated_slave(unzipped, "occ")
     try:
         for k, val in (params or {}).items():
             fmu.setReal([vr[k]], [val])
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()
-        vals, _ = motion(0.0)
-        fmu.setReal([vr[n] for n in MOTION], [vals[n] for n in MOTION])
+        if propagate:
+            vals, _ = motion(0.0)
+            fmu.setReal([vr[n] for n in MOTION], [vals[n] for n in MOTION])
         fmu.exitInitializationMode()
         outs = ["lower_body_displacement", "upper_belt_stretch", "theta2", "theta3",
                 "belt_force_lower", "belt_force_upper", "head_displacement"]
@@ -56,8 +59,29 @@ def constant_deceleration(a, v0=15.0):
         rates = dict.fromkeys(MOTION, 0.0)
         vals["x"] = v0 * t - 0.5 * a * t * t
         vals["v"] = v0 - a * t
+        vals["a"] = -a
         rates["x"] = vals["v"]
         rates["v"] = -a
+        return vals, rates
+    return motion
+
+
+def half_sine_pulse(peak, duration, v0=15.0):
+    """A crash-like deceleration a(t) = -peak sin(pi t / duration), then rest; x, v, a and their
+    rates consistent."""
+    w = np.pi / duration
+
+    def motion(t):
+        vals = dict.fromkeys(MOTION, 0.0)
+        rates = dict.fromkeys(MOTION, 0.0)
+        s = min(t, duration)
+        vals["v"] = v0 - peak / w * (1 - np.cos(w * s))
+        vals["x"] = v0 * s - peak / w * (s - np.sin(w * s) / w) + vals["v"] * (t - s)
+        rates["x"] = vals["v"]
+        if t < duration:
+            vals["a"] = -peak * np.sin(w * t)
+            rates["v"] = vals["a"]
+            rates["a"] = -peak * w * np.cos(w * t)
         return vals, rates
     return motion
 
@@ -94,7 +118,7 @@ def test_input_derivatives_raise_the_order_of_the_coupling(unzipped):
     """With first-order input derivatives the vehicle motion is interpolated inside a
     communication step, so the coupling error falls with the square of the step (observed order
     about 2); with held inputs it falls only linearly (order about 1)."""
-    motion = constant_deceleration(200.0)
+    motion = half_sine_pulse(300.0, 0.08)
     t_end = 0.05
     ref = run(unzipped, motion, t_end=t_end, h=2.5e-5)["lower_body_displacement"][-1]
 
@@ -107,3 +131,16 @@ def test_input_derivatives_raise_the_order_of_the_coupling(unzipped):
     print(f"observed coupling order: interpolated {order_interp:.2f}, held {order_held:.2f}")
     assert order_interp > 1.7
     assert order_held < 1.3
+
+
+def test_inputs_left_zero_until_the_first_step_change_nothing(unzipped):
+    """A master that does not set the inputs before fmi2ExitInitializationMode (FMPy's
+    simulate_ssp) gets the same answer, bit for bit: the occupant is stated relative to the
+    vehicle and driven by its accelerations, so its initial state reads no input."""
+    motion = half_sine_pulse(300.0, 0.08, v0=16.1)
+    for derivatives in (True, False):
+        a = run(unzipped, motion, t_end=0.15, derivatives=derivatives)
+        b = run(unzipped, motion, t_end=0.15, derivatives=derivatives, propagate=False)
+        for k in a:
+            assert np.array_equal(a[k], b[k]), k
+        assert np.max(a["lower_body_displacement"]) > 0.1

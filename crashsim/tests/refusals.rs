@@ -56,7 +56,7 @@ fn the_packaged_system_is_accepted() {
     let s = System::read(&dist_ssp()).unwrap();
     let plan = Plan::new(&s).unwrap();
     assert_eq!(plan.names, ["controller", "vehicle", "occupant"]);
-    assert_eq!(s.connections.len(), 17);
+    assert_eq!(s.connections.len(), 18);
 }
 
 #[test]

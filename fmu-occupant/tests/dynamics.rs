@@ -189,14 +189,18 @@ fn pendulum_frequencies_match_linearisation() {
 }
 
 /// Equilibrium of the occupant in a vehicle decelerating at `a` (no pitch or
-/// heave): q̈ = (-a, 0, 0), ẋ1 = v, solved by Newton's method with a numerical
-/// Jacobian on the residual `A q̈ - F`, in the unknowns (δ1, θ2, θ3).
+/// heave): at rest relative to the vehicle (ü = 0, u̇ = 0, so q̈ = (-a, 0, 0) in the
+/// absolute coordinates), solved by Newton's method with a numerical Jacobian on the
+/// residual `A ü - F`, in the unknowns (δ1 = u, θ2, θ3).
 fn decel_equilibrium(p: &OccupantParams, a: f64) -> Vector3<f64> {
-    let m = VehicleMotion { v: 10.0, ..ZERO };
+    let m = VehicleMotion {
+        v: 10.0,
+        a: -a,
+        ..ZERO
+    };
     let res = |u: Vector3<f64>| {
-        let q = Vector3::new(m.x + u[0], u[1], u[2]);
-        let qd = Vector3::new(m.v, 0.0, 0.0);
-        mass_matrix(p, &q) * Vector3::new(-a, 0.0, 0.0) - rhs(p, &q, &qd, &m)
+        let qd = Vector3::zeros();
+        mass_matrix(p, &u) * Vector3::zeros() - rhs(p, &u, &qd, &m)
     };
     let mut u = Vector3::zeros();
     for _ in 0..50 {
@@ -245,6 +249,7 @@ fn constant_deceleration_stretches_belts() {
     for k in 0..steps {
         let t = k as f64 * comm;
         let dv = -decel(t + 0.5 * comm) * comm;
+        motion.a = dv / comm;
         // x is linear over the step, its slope the mean velocity, so that x is
         // exact (and continuous) at every step end
         let rate = VehicleMotion {

@@ -1,8 +1,10 @@
 //! Independent check of the equations of motion: the generalised forces obtained
 //! by numerically differentiating the test-side Lagrangian L = E - V and Rayleigh
-//! function D (see `common`) must match `mass_matrix · q̈ = rhs` of the library,
-//! with the vehicle heaving and pitching; and the printed (misprinted) right-hand
-//! sides must not.
+//! function D (see `common`, in the absolute coordinates `(x1, θ2, θ3)`) must match
+//! `mass_matrix · q̈ = rhs` of the library, with the vehicle heaving, pitching and
+//! decelerating; and the printed (misprinted) right-hand sides must not. The library
+//! states the lower body relative to the vehicle (`u = x1 - x`, `ẍ1 = a + ü`), so its
+//! `rhs` plus the vehicle's inertia load `(A11, A21, A31) a` is the absolute right-hand side.
 
 mod common;
 
@@ -31,6 +33,13 @@ struct Sample {
 impl Sample {
     fn motion(&self) -> VehicleMotion {
         self.traj.at(self.t)
+    }
+
+    /// The library's right-hand side, made absolute: `rhs(q - x, q̇ - v) + (A11, A21, A31) a`.
+    fn lib_rhs_absolute(&self) -> Vector3<f64> {
+        let m = self.motion();
+        let (q, qd) = relative(&self.q, &self.qd, &m);
+        rhs(&self.p, &q, &qd, &m) + mass_matrix(&self.p, &q).column(0) * m.a
     }
 }
 
@@ -230,7 +239,8 @@ fn test_geometry_is_consistent() {
 fn library_energies_match_test_side_energies() {
     for s in samples(50) {
         let m = s.motion();
-        let e_lib = kinetic_energy(&s.p, &s.q, &s.qd, &m);
+        let (q, qd) = relative(&s.q, &s.qd, &m);
+        let e_lib = kinetic_energy(&s.p, &q, &qd, &m);
         let e_test = kinetic(&s.p, &s.q, &s.qd, &m);
         assert!(
             (e_lib - e_test).abs() <= 1e-12 * e_test.abs().max(1.0),
@@ -239,13 +249,13 @@ fn library_energies_match_test_side_energies() {
         // eq (21) measures the rod CG heights from a different datum: the two
         // potentials differ by a constant g (m2 l2/2 + m3 (l2 + l3/2))
         let offset = s.p.gravity * (s.p.m2 * s.p.l2 / 2.0 + s.p.m3 * (s.p.l2 + s.p.l3 / 2.0));
-        let v_lib = potential_energy(&s.p, &s.q, &m);
+        let v_lib = potential_energy(&s.p, &q, &m);
         let v_test = potential(&s.p, &s.q, &m);
         assert!(
             (v_lib - v_test - offset).abs() <= 1e-11 * v_test.abs().max(1.0),
             "V {v_lib} vs {v_test}"
         );
-        let d_lib = dissipation(&s.p, &s.q, &s.qd, &m);
+        let d_lib = dissipation(&s.p, &q, &qd, &m);
         let d_test = rayleigh(&s.p, &s.q, &s.qd, &m);
         assert!(
             (d_lib - d_test).abs() <= 1e-12 * d_test.abs().max(1.0),
@@ -261,8 +271,9 @@ fn equations_of_motion_match_numerical_lagrangian() {
     for s in samples(200) {
         let m = s.motion();
         let (a_num, f_num) = lagrange_numeric(&s);
-        let a_lib = mass_matrix(&s.p, &s.q);
-        let f_lib = rhs(&s.p, &s.q, &s.qd, &m);
+        let (q, _) = relative(&s.q, &s.qd, &m);
+        let a_lib = mass_matrix(&s.p, &q);
+        let f_lib = s.lib_rhs_absolute();
         let ea = (a_lib - a_num).amax() / a_lib.amax();
         let ef = (f_lib - f_num).amax() / (1.0 + f_num.amax());
         worst_a = worst_a.max(ea);
@@ -287,13 +298,14 @@ fn samples_exercise_heave_and_pitch() {
     assert!(frac(&|m| m.theta_ddot.abs() > 1.0) > 0.8);
     assert!(frac(&|m| m.theta_dot.abs() > 0.1) > 0.8);
     assert!(frac(&|m| m.theta.abs() > 0.01) > 0.8);
+    assert!(frac(&|m| m.a.abs() > 10.0) > 0.8);
 }
 
 #[test]
 fn corrected_form_in_test_code_equals_library_rhs() {
     for s in samples(50) {
         let m = s.motion();
-        let f_lib = rhs(&s.p, &s.q, &s.qd, &m);
+        let f_lib = s.lib_rhs_absolute();
         let f_test = f_variant(&s.p, &s.q, &s.qd, &m, Misprints::default());
         assert!((f_lib - f_test).amax() <= 1e-10 * (1.0 + f_lib.amax()));
     }

@@ -194,6 +194,7 @@ fn interpolated_inputs_equal_fine_held_steps() {
         theta: 0.02,
         theta_dot: 0.5,
         theta_ddot: -4.0,
+        a: -140.0,
     };
     let rate = VehicleMotion {
         x: 12.0,
@@ -204,6 +205,7 @@ fn interpolated_inputs_equal_fine_held_steps() {
         theta: 0.5,
         theta_dot: -4.0,
         theta_ddot: 300.0,
+        a: 500.0,
     };
     let h = 0.020_003_7;
     let p = OccupantParams {
@@ -250,6 +252,7 @@ fn zero_rates_hold_the_inputs() {
         theta: 0.05,
         theta_dot: 1.0,
         theta_ddot: 30.0,
+        a: -100.0,
     };
     let zero = VehicleMotion::default();
     let p = OccupantParams::default();
@@ -258,7 +261,7 @@ fn zero_rates_hold_the_inputs() {
     a.advance(&start, &zero, h).unwrap();
     assert_eq!(*a.motion(), start);
     let o = a.outputs();
-    assert_eq!(o.lower_body_displacement, o.x1 - start.x);
+    assert_eq!(o.x1, start.x + o.lower_body_displacement);
     // the same as ten shorter calls with the same held values (sub-step grids
     // coincide; tolerance 1e-12 for rounding of the grid points)
     let mut b = Occupant::new(p, &start).unwrap();

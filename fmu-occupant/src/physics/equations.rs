@@ -1,5 +1,6 @@
-//! Equations of motion `A(q) q̈ = F(q, q̇, t)` (eqs 26b, 26e-26g, corrected), their
-//! solution for the accelerations, and the model linearised about the upright posture.
+//! Equations of motion `A(q) q̈ = F(q, q̇, t)` (eqs 26b, 26e-26g, corrected) in the
+//! coordinates relative to the vehicle `q = (u, θ2, θ3)`, `u = x1 - x`, their solution for
+//! the accelerations, and the model linearised about the upright posture.
 
 use super::kinematics::{belt_forces, VehicleMotion};
 use super::params::OccupantParams;
@@ -17,10 +18,12 @@ pub fn mass_matrix(p: &OccupantParams, q: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(a11, a12, a13, a12, a22, a23, a13, a23, a33)
 }
 
-/// Right-hand side `F(q, q̇, t)` of `A q̈ = F` (eqs 26e-26g with the corrections
-/// described in the README: the coefficient of the θ̇2² term in f11, the signs of
-/// the θ̇3² and pivot-2 terms in f12, and the heave acceleration added to gravity
-/// in f12 and f13).
+/// Right-hand side `F(q, q̇, t)` of `A q̈ = F` in the relative coordinates (eqs 26e-26g
+/// with the corrections described in the README: the coefficient of the θ̇2² term in
+/// f11, the signs of the θ̇3² and pivot-2 terms in f12, and the heave acceleration added
+/// to gravity in f12 and f13). With `ẍ1 = a + ü` the vehicle acceleration moves to the
+/// right: `F = F_abs - (A11, A21, A31) a`, where `F_abs` is the printed (corrected) form, whose belt
+/// forces depend on `x1 - x = u` and `ẋ1 - v = u̇` only.
 pub fn rhs(
     p: &OccupantParams,
     q: &Vector3<f64>,
@@ -39,24 +42,26 @@ pub fn rhs(
     let phi2 = phi1 + t2;
     let phi3 = phi1 + t3;
     let (s2, c2) = t2.sin_cos();
-    let s3 = t3.sin();
+    let (s3, c3) = t3.sin_cos();
     let s23 = (t2 - t3).sin();
+    let acc = m.a; // vehicle longitudinal acceleration: the inertia load -(A11, A21, A31) a
 
     let (f_lower, f_upper) = belt_forces(p, q, qdot, m);
 
     let thd2 = thd * thd;
-    let f11 = -mt * p.l1 * (thdd * phi1.cos() + thd2 * phi1.sin())
+    let f11 = -mt * acc - mt * p.l1 * (thdd * phi1.cos() + thd2 * phi1.sin())
         + c2m * p.l2 * w2 * w2 * s2
         + c3m * p.l3 * w3 * w3 * s3
         - f_lower
         - f_upper;
-    let f12 = -c2m * p.l1 * p.l2 * (thdd * phi2.cos() + thd2 * phi2.sin())
+    let f12 = -c2m * p.l2 * c2 * acc
+        - c2m * p.l1 * p.l2 * (thdd * phi2.cos() + thd2 * phi2.sin())
         - c3m * p.l2 * p.l3 * w3 * w3 * s23
         + c2m * g_eff * p.l2 * s2
         - p.l4 * c2 * f_upper
         - p.k_r12 * (t2 - th)
         + p.k_r23 * (t3 - t2);
-    let f13 = -c3m * p.l1 * p.l3 * (thdd * phi3.cos() + thd2 * phi3.sin())
+    let f13 = -c3m * p.l3 * c3 * acc - c3m * p.l1 * p.l3 * (thdd * phi3.cos() + thd2 * phi3.sin())
         + c3m * p.l2 * p.l3 * w2 * w2 * s23
         + c3m * g_eff * p.l3 * s3
         - p.k_r23 * (t3 - t2);

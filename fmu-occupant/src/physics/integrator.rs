@@ -158,15 +158,15 @@ pub struct Occupant {
     qddot: [f64; 3],
     motion: VehicleMotion,
     x_m3_start: f64,
-    x_start: f64,
     energy_dissipated: f64,
 }
 
 impl Occupant {
     /// Occupant sitting upright (θ2 = θ3 = 0, no angular rates), moving with the
-    /// vehicle (ẋ1 = v) with the belts at rest: x1 = x + the stiffness-weighted
-    /// mean of the two slacks (x1 = x with zero slack), which leaves no net belt
-    /// force on x1.
+    /// vehicle (u̇ = 0, i.e. ẋ1 = v) with the belts at rest: u = x1 - x = the
+    /// stiffness-weighted mean of the two slacks (zero with zero slack), which leaves no
+    /// net belt force on the lower body. The state does not depend on `motion`, which
+    /// only sets the absolute outputs at the start (`x1`, `x1_dot`, the energies).
     pub fn new(params: OccupantParams, motion: &VehicleMotion) -> Result<Self, String> {
         let (k1, k2) = (params.belt_stiffness_lower(), params.belt_stiffness_upper());
         let offset = if k1 + k2 > 0.0 {
@@ -174,17 +174,12 @@ impl Occupant {
         } else {
             params.slack_lower
         };
-        Self::with_state(
-            params,
-            motion,
-            [motion.x + offset, 0.0, 0.0],
-            [motion.v, 0.0, 0.0],
-        )
+        Self::with_state(params, motion, [offset, 0.0, 0.0], [0.0; 3])
     }
 
-    /// Occupant in an arbitrary initial state `q = (x1, θ2, θ3)`,
-    /// `qdot = (ẋ1, θ̇2, θ̇3)` (absolute x1 and ẋ1). The head displacement output is
-    /// measured from this state.
+    /// Occupant in an arbitrary initial state relative to the vehicle, `q = (u, θ2, θ3)`,
+    /// `qdot = (u̇, θ̇2, θ̇3)` with `u = x1 - x`. The head displacement output is measured
+    /// from this state.
     pub fn with_state(
         params: OccupantParams,
         motion: &VehicleMotion,
@@ -235,7 +230,6 @@ impl Occupant {
             qddot: qdd.into(),
             motion: *motion,
             x_m3_start,
-            x_start: motion.x,
             energy_dissipated: 0.0,
         })
     }
@@ -256,12 +250,12 @@ impl Occupant {
         self.time
     }
 
-    /// Generalised coordinates `(x1, θ2, θ3)`.
+    /// Generalised coordinates relative to the vehicle, `(u, θ2, θ3)` with `u = x1 - x`.
     pub fn q(&self) -> [f64; 3] {
         self.q
     }
 
-    /// Generalised velocities `(ẋ1, θ̇2, θ̇3)`.
+    /// Generalised velocities relative to the vehicle, `(u̇, θ̇2, θ̇3)`.
     pub fn qdot(&self) -> [f64; 3] {
         self.qdot
     }
@@ -360,9 +354,9 @@ impl Occupant {
         let (s3, c3) = q[2].sin_cos();
         let (fx, fy) = (p.m3 * acc[2].0, p.m3 * (acc[2].1 + p.gravity));
         Outputs {
-            x1: q[0],
-            x1_dot: qd[0],
-            x1_ddot: qdd[0],
+            x1: m.x + q[0],
+            x1_dot: m.v + qd[0],
+            x1_ddot: m.a + qdd[0],
             theta2: q[1],
             theta2_dot: qd[1],
             theta2_ddot: qdd[1],
@@ -373,9 +367,7 @@ impl Occupant {
             neck_angle_ddot: qdd[2] - qdd[1],
             lower_body_displacement: d1,
             upper_belt_stretch: d2,
-            head_displacement: longitudinal_upper_cg(p, &q, m.theta)
-                - self.x_m3_start
-                - (m.x - self.x_start),
+            head_displacement: longitudinal_upper_cg(p, &q, m.theta) - self.x_m3_start,
             belt_force_lower: fl,
             belt_force_upper: fu,
             head_acceleration: norm(acc[2]),

@@ -2,6 +2,10 @@
 //! belt stretches, their rates and the belt forces (eqs 22a, 22b), and the absolute
 //! positions, velocities and accelerations of the three body CGs (eqs 17-19, heave
 //! included).
+//!
+//! Every function takes the occupant's coordinates relative to the vehicle,
+//! `q = (u, θ2, θ3)` with `u = x1 - x` (see the module [`super`]); only the absolute
+//! positions, velocities and accelerations add the vehicle's `x`, `v`, `a` back.
 
 use super::params::OccupantParams;
 use nalgebra::Vector3;
@@ -9,6 +13,11 @@ use serde::{Deserialize, Serialize};
 
 /// Motion of the vehicle CG, SI units: `x` forward, `z` up (from static
 /// equilibrium), `theta` pitch, positive nose-down.
+///
+/// The equations of motion read `a`, `z_ddot`, `theta`, `theta_dot` and `theta_ddot`;
+/// `x`, `v`, `z` and `z_dot` only enter the absolute outputs (`x1`, `x1_dot`, the
+/// energies), so the answer does not depend on them reaching the occupant before
+/// initialization. `a` is the last input so that the others keep their value references.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, fmi2cs::Variables)]
 #[fmi(input, default)]
 pub struct VehicleMotion {
@@ -52,6 +61,12 @@ pub struct VehicleMotion {
     /// Pitch acceleration, rad/s².
     #[fmi(start = 0.0, unit = "rad/s2")]
     pub theta_ddot: f64,
+    /// Vehicle CG longitudinal acceleration (forward positive; drives the occupant)
+    ///
+    /// Longitudinal acceleration, m/s²: with the pitch and heave accelerations it drives the
+    /// occupant, whose lower body is stated relative to the vehicle.
+    #[fmi(start = 0.0, unit = "m/s2")]
+    pub a: f64,
 }
 
 impl VehicleMotion {
@@ -66,6 +81,7 @@ impl VehicleMotion {
             theta: self.theta + s * rate.theta,
             theta_dot: self.theta_dot + s * rate.theta_dot,
             theta_ddot: self.theta_ddot + s * rate.theta_ddot,
+            a: self.a + s * rate.a,
         }
     }
 
@@ -79,27 +95,28 @@ impl VehicleMotion {
             self.theta,
             self.theta_dot,
             self.theta_ddot,
+            self.a,
         ]
         .iter()
         .all(|c| c.is_finite())
     }
 }
 
-/// Belt stretches `(δ1, δ2)` (eqs 22a, 22b), m.
+/// Belt stretches `(δ1, δ2)` (eqs 22a, 22b), m; `δ1 = x1 - x = u`.
 pub fn belt_stretch(p: &OccupantParams, q: &Vector3<f64>, m: &VehicleMotion) -> (f64, f64) {
-    let d1 = q[0] - m.x;
+    let d1 = q[0];
     let d2 = d1 + p.l4 * q[1].sin() - p.l5 * (p.gamma.sin() - (p.gamma - m.theta).sin());
     (d1, d2)
 }
 
-/// Belt stretch rates `(δ̇1, δ̇2)`, m/s.
+/// Belt stretch rates `(δ̇1, δ̇2)`, m/s; `δ̇1 = u̇`.
 pub fn belt_stretch_rate(
     p: &OccupantParams,
     q: &Vector3<f64>,
     qdot: &Vector3<f64>,
     m: &VehicleMotion,
 ) -> (f64, f64) {
-    let dd1 = qdot[0] - m.v;
+    let dd1 = qdot[0];
     let dd2 = dd1 + p.l4 * qdot[1] * q[1].cos() - p.l5 * m.theta_dot * (p.gamma - m.theta).cos();
     (dd1, dd2)
 }
@@ -125,7 +142,7 @@ pub fn belt_forces(
 /// height of the vehicle CG (heave included).
 pub fn body_positions(p: &OccupantParams, q: &Vector3<f64>, m: &VehicleMotion) -> [(f64, f64); 3] {
     let phi1 = p.beta - m.theta;
-    let p1 = (q[0] - p.l1 * phi1.sin(), m.z + p.l1 * phi1.cos());
+    let p1 = (m.x + q[0] - p.l1 * phi1.sin(), m.z + p.l1 * phi1.cos());
     let (s2, c2) = q[1].sin_cos();
     let (s3, c3) = q[2].sin_cos();
     let p2 = (p1.0 + 0.5 * p.l2 * s2, p1.1 + 0.5 * p.l2 * c2);
@@ -145,7 +162,7 @@ pub(super) fn velocities(
 ) -> [(f64, f64); 3] {
     let phi1 = p.beta - m.theta;
     let v1 = (
-        qdot[0] + p.l1 * m.theta_dot * phi1.cos(),
+        m.v + qdot[0] + p.l1 * m.theta_dot * phi1.cos(),
         m.z_dot + p.l1 * m.theta_dot * phi1.sin(),
     );
     let (s2, c2) = q[1].sin_cos();
@@ -171,7 +188,7 @@ pub(super) fn cg_accelerations(
     let (sp, cp) = phi1.sin_cos();
     let thd2 = m.theta_dot * m.theta_dot;
     let a1 = (
-        qddot[0] + p.l1 * (m.theta_ddot * cp + thd2 * sp),
+        m.a + qddot[0] + p.l1 * (m.theta_ddot * cp + thd2 * sp),
         m.z_ddot + p.l1 * (m.theta_ddot * sp - thd2 * cp),
     );
     let (s2, c2) = q[1].sin_cos();
@@ -189,9 +206,10 @@ pub(super) fn cg_accelerations(
     [a1, a2, a3]
 }
 
-/// Longitudinal position of the upper-body CG in the road frame, m (eq 19b).
+/// Longitudinal position of the upper-body CG relative to the vehicle CG translation
+/// (eq 19b less `x`), m.
 pub(super) fn longitudinal_upper_cg(p: &OccupantParams, q: &Vector3<f64>, theta: f64) -> f64 {
-    // eq (19b)
+    // eq (19b) with x1 = x + u, less x
     q[0] + p.l1 * (p.beta.sin() - (p.beta - theta).sin())
         + p.l2 * q[1].sin()
         + 0.5 * p.l3 * q[2].sin()

@@ -2,13 +2,17 @@
 //! thorax, arms) and upper body (neck and head), restrained by a two-part seat belt
 //! and driven by the prescribed motion of the vehicle body.
 //!
-//! Generalised coordinates `q = (x1, θ2, θ3)`:
-//! * `x1`: absolute longitudinal position of the lower body (m, forward positive);
+//! Generalised coordinates, relative to the vehicle, `q = (u, θ2, θ3)`:
+//! * `u = x1 - x`: longitudinal position of the lower body relative to the vehicle CG
+//!   (m, forward positive; `x1` is its absolute position, `x` the vehicle's);
 //! * `θ2`, `θ3`: angles of the middle and upper body from the vertical (rad,
 //!   positive leaning forward).
 //!
-//! The vehicle CG motion (`x`, `z`, `θ` and their derivatives, see [`VehicleMotion`])
-//! is an input. The equations of motion follow from Lagrange's equations with the
+//! The vehicle CG motion (`x`, `v`, `a`, `z`, `θ` and their derivatives, see
+//! [`VehicleMotion`]) is an input. The equations of motion read only its accelerations
+//! (`a`, `z̈`, `θ̈`) and the pitch (`θ`, `θ̇`), so the occupant's answer does not depend on
+//! the vehicle's position or speed reaching it before initialization; `x` and `v` only
+//! enter the absolute outputs. The equations of motion follow from Lagrange's equations with the
 //! kinetic energy [`kinetic_energy`], the potential energy [`potential_energy`] and
 //! the Rayleigh function [`dissipation`]; they are assembled as
 //! `A(q) q̈ = F(q, q̇, t)` ([`mass_matrix`], [`rhs`]) and integrated with an explicit

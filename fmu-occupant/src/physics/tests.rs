@@ -23,6 +23,7 @@ fn positions_match_velocities() {
             theta: 0.1 * (7.0 * t).cos(),
             theta_dot: -0.7 * (7.0 * t).sin(),
             theta_ddot: -4.9 * (7.0 * t).cos(),
+            a: 0.0,
         };
         (q, qd, qdd, m)
     };

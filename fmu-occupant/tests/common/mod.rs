@@ -72,6 +72,7 @@ impl Trajectory {
             theta: self.th_mean + self.th_amp * st,
             theta_dot: self.th_amp * self.th_w * ct,
             theta_ddot: -self.th_amp * self.th_w * self.th_w * st,
+            a: -self.decel,
         }
     }
 
@@ -88,9 +89,23 @@ impl Trajectory {
             theta: (b.theta - a.theta) / h,
             theta_dot: (b.theta_dot - a.theta_dot) / h,
             theta_ddot: (b.theta_ddot - a.theta_ddot) / h,
+            a: (b.a - a.a) / h,
         };
         (a, rate)
     }
+}
+
+/// The library's coordinates relative to the vehicle, `(x1 - x, θ2, θ3)` and
+/// `(ẋ1 - v, θ̇2, θ̇3)`, from the absolute ones the test-side functions take.
+pub fn relative(
+    q: &Vector3<f64>,
+    qd: &Vector3<f64>,
+    m: &VehicleMotion,
+) -> (Vector3<f64>, Vector3<f64>) {
+    (
+        Vector3::new(q[0] - m.x, q[1], q[2]),
+        Vector3::new(qd[0] - m.v, qd[1], qd[2]),
+    )
 }
 
 /// Test-side body CG positions (X, Y) in the road frame. The lower body slides
@@ -199,6 +214,7 @@ pub const ZERO: VehicleMotion = VehicleMotion {
     theta: 0.0,
     theta_dot: 0.0,
     theta_ddot: 0.0,
+    a: 0.0,
 };
 
 /// Vehicle standing still.

@@ -192,15 +192,15 @@ impl Component {
             Component::Vehicle => (0..4).map(|vr| (vr, 0.0)).collect(),
             Component::Occupant => {
                 let (start, _) = occupant_motion();
-                (0..8).zip(motion_inputs(&start)).collect()
+                (0..9).zip(motion_inputs(&start)).collect()
             }
         }
     }
 
-    /// The occupant's input derivatives (value references 0-7, the motion's rate), on both sides.
-    fn occupant_derivatives() -> (Vec<u32>, [f64; 8]) {
+    /// The occupant's input derivatives (value references 0-8, the motion's rate), on both sides.
+    fn occupant_derivatives() -> (Vec<u32>, [f64; 9]) {
         let (_, rate) = occupant_motion();
-        ((0..8).collect(), motion_inputs(&rate))
+        ((0..9).collect(), motion_inputs(&rate))
     }
 
     /// `fmi2DoStep(h)` via the C ABI and the same span in-process, as interleaved pairs: for the
@@ -217,7 +217,7 @@ impl Component {
                 let (start, rate) = occupant_motion();
                 let (vrs, ders) = Self::occupant_derivatives();
                 let mut inst = abi_instance(fmu, self.params(), self.inputs())?;
-                inst.set_real_input_derivatives(&vrs, &[1; 8], &ders)?;
+                inst.set_real_input_derivatives(&vrs, &[1; 9], &ders)?;
                 let mut o = new_occupant();
                 Ok(abi_vs(cfg, inst, h, || {
                     o.advance(black_box(&start), black_box(&rate), h)
@@ -259,7 +259,7 @@ impl Component {
             Component::Occupant => {
                 let (vrs, ders) = Self::occupant_derivatives();
                 master_measure(cfg, fmu, params, inputs, &ins, h, |inst| {
-                    inst.set_real_input_derivatives(&vrs, &[1; 8], &ders)
+                    inst.set_real_input_derivatives(&vrs, &[1; 9], &ders)
                         .expect("derivatives");
                 })
             }

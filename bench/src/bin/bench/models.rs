@@ -26,6 +26,7 @@ pub fn occupant_motion() -> (
     // A crash-like load inside every step: the car decelerates at 30 g and pitches.
     let start = VehicleMotion {
         v: 15.0,
+        a: -300.0,
         ..Default::default()
     };
     let rate = VehicleMotion {
@@ -38,8 +39,8 @@ pub fn occupant_motion() -> (
     (start, rate)
 }
 
-/// A motion's components in the order of the occupant FMU's inputs (value references 0-7).
-pub fn motion_inputs(m: &occupant::physics::VehicleMotion) -> [f64; 8] {
+/// A motion's components in the order of the occupant FMU's inputs (value references 0-8).
+pub fn motion_inputs(m: &occupant::physics::VehicleMotion) -> [f64; 9] {
     [
         m.x,
         m.v,
@@ -49,6 +50,7 @@ pub fn motion_inputs(m: &occupant::physics::VehicleMotion) -> [f64; 8] {
         m.theta,
         m.theta_dot,
         m.theta_ddot,
+        m.a,
     ]
 }
 
