@@ -1,7 +1,8 @@
 //! Energies of the occupant: kinetic energy E, potential energy V (eq 21) and the
 //! Rayleigh dissipation function D (eq 23) of the belt dampers.
 
-use super::kinematics::{belt_stretch, belt_stretch_rate, velocities, VehicleMotion};
+use super::frame::{Coefficients, Frame};
+use super::kinematics::{belt_stretch, velocities, VehicleMotion};
 use super::params::OccupantParams;
 use nalgebra::Vector3;
 
@@ -46,13 +47,13 @@ pub fn potential_energy(p: &OccupantParams, q: &Vector3<f64>, m: &VehicleMotion)
         + 0.5 * p.k_r23 * r23 * r23
 }
 
-/// Rayleigh dissipation function D of eq (23), W/2 (the dissipated power is 2 D).
+/// Rayleigh dissipation function D of eq (23), W/2 (the dissipated power is 2 D):
+/// `D = ½ c1 δ̇1² + ½ c2 δ̇2²`.
 pub fn dissipation(
     p: &OccupantParams,
     q: &Vector3<f64>,
     qdot: &Vector3<f64>,
     m: &VehicleMotion,
 ) -> f64 {
-    let (dd1, dd2) = belt_stretch_rate(p, q, qdot, m);
-    0.5 * p.belt_damping_lower() * dd1 * dd1 + 0.5 * p.belt_damping_upper() * dd2 * dd2
+    Frame::new(&Coefficients::new(p), q, m).dissipation(qdot)
 }

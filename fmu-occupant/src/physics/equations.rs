@@ -2,97 +2,42 @@
 //! coordinates relative to the vehicle `q = (u, θ2, θ3)`, `u = x1 - x`, their solution for
 //! the accelerations, and the model linearised about the upright posture.
 
-use super::kinematics::{belt_forces, VehicleMotion};
+use super::frame::{solve, Coefficients, Frame};
+use super::kinematics::VehicleMotion;
 use super::params::OccupantParams;
 use nalgebra::{Matrix3, Vector3};
 
 /// Mass matrix `A(q)` of eq (26b), symmetric.
 pub fn mass_matrix(p: &OccupantParams, q: &Vector3<f64>) -> Matrix3<f64> {
-    let (t2, t3) = (q[1], q[2]);
-    let a11 = p.total_mass();
-    let a12 = (0.5 * p.m2 + p.m3) * p.l2 * t2.cos();
-    let a13 = 0.5 * p.m3 * p.l3 * t3.cos();
-    let a22 = (p.m2 / 3.0 + p.m3) * p.l2 * p.l2;
-    let a23 = 0.5 * p.m3 * p.l2 * p.l3 * (t2 - t3).cos();
-    let a33 = p.m3 / 3.0 * p.l3 * p.l3;
-    Matrix3::new(a11, a12, a13, a12, a22, a23, a13, a23, a33)
+    Frame::new(&Coefficients::new(p), q, &VehicleMotion::default()).mass_matrix()
 }
 
 /// Right-hand side `F(q, q̇, t)` of `A q̈ = F` in the relative coordinates (eqs 26e-26g
 /// with the corrections described in the README: the coefficient of the θ̇2² term in
 /// f11, the signs of the θ̇3² and pivot-2 terms in f12, and the heave acceleration added
 /// to gravity in f12 and f13). With `ẍ1 = a + ü` the vehicle acceleration moves to the
-/// right: `F = F_abs - (A11, A21, A31) a`, where `F_abs` is the printed (corrected) form, whose belt
-/// forces depend on `x1 - x = u` and `ẋ1 - v = u̇` only.
+/// right: `F = F_abs - (A11, A21, A31) a`, where `F_abs` is the printed (corrected) form, whose
+/// belt forces depend on `x1 - x = u` and `ẋ1 - v = u̇` only. Stated in [`Frame`].
 pub fn rhs(
     p: &OccupantParams,
     q: &Vector3<f64>,
     qdot: &Vector3<f64>,
     m: &VehicleMotion,
 ) -> Vector3<f64> {
-    let (t2, t3) = (q[1], q[2]);
-    let (w2, w3) = (qdot[1], qdot[2]);
-    let (th, thd, thdd) = (m.theta, m.theta_dot, m.theta_ddot);
-    let mt = p.total_mass();
-    let c2m = 0.5 * p.m2 + p.m3; // first moment factor of the middle body about pivot 1
-    let c3m = 0.5 * p.m3; // first moment factor of the upper body about pivot 2
-    let g_eff = p.gravity + m.z_ddot;
-
-    let phi1 = p.beta - th;
-    let phi2 = phi1 + t2;
-    let phi3 = phi1 + t3;
-    let (s2, c2) = t2.sin_cos();
-    let (s3, c3) = t3.sin_cos();
-    let s23 = (t2 - t3).sin();
-    let acc = m.a; // vehicle longitudinal acceleration: the inertia load -(A11, A21, A31) a
-
-    let (f_lower, f_upper) = belt_forces(p, q, qdot, m);
-
-    let thd2 = thd * thd;
-    let f11 = -mt * acc - mt * p.l1 * (thdd * phi1.cos() + thd2 * phi1.sin())
-        + c2m * p.l2 * w2 * w2 * s2
-        + c3m * p.l3 * w3 * w3 * s3
-        - f_lower
-        - f_upper;
-    let f12 = -c2m * p.l2 * c2 * acc
-        - c2m * p.l1 * p.l2 * (thdd * phi2.cos() + thd2 * phi2.sin())
-        - c3m * p.l2 * p.l3 * w3 * w3 * s23
-        + c2m * g_eff * p.l2 * s2
-        - p.l4 * c2 * f_upper
-        - p.k_r12 * (t2 - th)
-        + p.k_r23 * (t3 - t2);
-    let f13 = -c3m * p.l3 * c3 * acc - c3m * p.l1 * p.l3 * (thdd * phi3.cos() + thd2 * phi3.sin())
-        + c3m * p.l2 * p.l3 * w2 * w2 * s23
-        + c3m * g_eff * p.l3 * s3
-        - p.k_r23 * (t3 - t2);
-    Vector3::new(f11, f12, f13)
+    Frame::new(&Coefficients::new(p), q, m).rhs(qdot)
 }
 
-/// Solves `A(q) q̈ = F` by Cholesky factorisation; fails if `A` is not positive
-/// definite.
+/// Solves `A(q) q̈ = F` (closed-form inverse of `A`); fails if `A` is not positive
+/// definite or the accelerations are not finite.
 pub fn accelerations(
     p: &OccupantParams,
     q: &Vector3<f64>,
     qdot: &Vector3<f64>,
     m: &VehicleMotion,
 ) -> Result<Vector3<f64>, String> {
-    let a = mass_matrix(p, q);
-    let chol = a.cholesky().ok_or_else(|| {
-        format!(
-            "occupant mass matrix is not positive definite at theta2 = {}, theta3 = {} \
-             (needs m1, m2, m3, l2, l3 > 0)",
-            q[1], q[2]
-        )
-    })?;
-    let acc = chol.solve(&rhs(p, q, qdot, m));
-    if acc.iter().all(|c| c.is_finite()) {
-        Ok(acc)
-    } else {
-        Err(format!(
-            "occupant accelerations are not finite at q = ({}, {}, {}), qdot = ({}, {}, {})",
-            q[0], q[1], q[2], qdot[0], qdot[1], qdot[2]
-        ))
-    }
+    let coef = Coefficients::new(p);
+    let frame = Frame::new(&coef, q, m);
+    solve(&frame, &frame.inverse_mass_matrix()?, q, qdot)
 }
 
 /// Mass and stiffness matrices of the model linearised about the upright,

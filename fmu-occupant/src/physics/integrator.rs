@@ -2,8 +2,9 @@
 //! central-difference (kick-drift-kick) time stepping inside a communication step, and
 //! the [`Outputs`].
 
-use super::energy::{dissipation, kinetic_energy, potential_energy};
+use super::energy::{kinetic_energy, potential_energy};
 use super::equations::{accelerations, linearised_eigenvalues, mass_matrix};
+use super::frame::{solve, Coefficients, Frame};
 use super::kinematics::{
     belt_forces, belt_stretch, cg_accelerations, longitudinal_upper_cg, VehicleMotion,
 };
@@ -295,8 +296,12 @@ impl Occupant {
         let mut dissipated = self.energy_dissipated;
         let mut s0 = 0.0;
         let mut m0 = *start;
-        let mut a0 = accelerations(p, &q, &v, &m0)?;
-        let mut power0 = 2.0 * dissipation(p, &q, &v, &m0);
+        // The parameters' combinations once per step; the posture's trigonometry and the
+        // inverse mass matrix once per sub-step, for its three evaluations of the accelerations.
+        let coef = Coefficients::new(p);
+        let frame = Frame::new(&coef, &q, &m0);
+        let mut a0 = solve(&frame, &frame.inverse_mass_matrix()?, &q, &v)?;
+        let mut power0 = 2.0 * frame.dissipation(&v);
         for k in 1..=n_steps {
             let s1 = if k == n_steps { h } else { k as f64 * dt };
             let step = s1 - s0;
@@ -304,17 +309,19 @@ impl Occupant {
             // kick - drift
             let v_half = v + 0.5 * step * a0;
             q += step * v_half;
+            flush(&mut q);
+            let frame = Frame::new(&coef, &q, &m1);
+            let inverse = frame.inverse_mass_matrix()?;
             // closing kick: the velocity-dependent forces are evaluated explicitly
             // at a predicted end velocity, then once more at the corrected one.
-            let a_pred = accelerations(p, &q, &v_half, &m1)?;
+            let a_pred = solve(&frame, &inverse, &q, &v_half)?;
             let v_pred = v_half + 0.5 * step * a_pred;
-            let a_corr = accelerations(p, &q, &v_pred, &m1)?;
+            let a_corr = solve(&frame, &inverse, &q, &v_pred)?;
             v = v_half + 0.5 * step * a_corr;
-            flush(&mut q);
             flush(&mut v);
             // start of the next sub-step (and the end-of-step accelerations)
-            a0 = accelerations(p, &q, &v, &m1)?;
-            let power1 = 2.0 * dissipation(p, &q, &v, &m1);
+            a0 = solve(&frame, &inverse, &q, &v)?;
+            let power1 = 2.0 * frame.dissipation(&v);
             dissipated += 0.5 * step * (power0 + power1);
             power0 = power1;
             s0 = s1;

@@ -7,6 +7,7 @@
 //! `q = (u, θ2, θ3)` with `u = x1 - x` (see the module [`super`]); only the absolute
 //! positions, velocities and accelerations add the vehicle's `x`, `v`, `a` back.
 
+use super::frame::{Coefficients, Frame};
 use super::params::OccupantParams;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -102,11 +103,10 @@ impl VehicleMotion {
     }
 }
 
-/// Belt stretches `(δ1, δ2)` (eqs 22a, 22b), m; `δ1 = x1 - x = u`.
+/// Belt stretches `(δ1, δ2)` (eqs 22a, 22b), m; `δ1 = x1 - x = u`,
+/// `δ2 = u + l4 sin θ2 - l5 (sin γ - sin(γ - θ))`.
 pub fn belt_stretch(p: &OccupantParams, q: &Vector3<f64>, m: &VehicleMotion) -> (f64, f64) {
-    let d1 = q[0];
-    let d2 = d1 + p.l4 * q[1].sin() - p.l5 * (p.gamma.sin() - (p.gamma - m.theta).sin());
-    (d1, d2)
+    Frame::new(&Coefficients::new(p), q, m).stretch()
 }
 
 /// Belt stretch rates `(δ̇1, δ̇2)`, m/s; `δ̇1 = u̇`.
@@ -116,9 +116,7 @@ pub fn belt_stretch_rate(
     qdot: &Vector3<f64>,
     m: &VehicleMotion,
 ) -> (f64, f64) {
-    let dd1 = qdot[0];
-    let dd2 = dd1 + p.l4 * qdot[1] * q[1].cos() - p.l5 * m.theta_dot * (p.gamma - m.theta).cos();
-    (dd1, dd2)
+    Frame::new(&Coefficients::new(p), q, m).stretch_rate(qdot)
 }
 
 /// Belt forces `(lower, upper)`: spring plus damper force, N, positive when the
@@ -129,12 +127,7 @@ pub fn belt_forces(
     qdot: &Vector3<f64>,
     m: &VehicleMotion,
 ) -> (f64, f64) {
-    let (d1, d2) = belt_stretch(p, q, m);
-    let (dd1, dd2) = belt_stretch_rate(p, q, qdot, m);
-    (
-        p.belt_stiffness_lower() * (d1 - p.slack_lower) + p.belt_damping_lower() * dd1,
-        p.belt_stiffness_upper() * (d2 - p.slack_upper) + p.belt_damping_upper() * dd2,
-    )
+    Frame::new(&Coefficients::new(p), q, m).belt_forces(qdot)
 }
 
 /// Absolute positions `(X, Y)` of the lower-, middle- and upper-body CGs, m: X is

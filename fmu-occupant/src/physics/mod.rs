@@ -22,11 +22,14 @@
 //! Files: `params` ([`OccupantParams`] and their ranges), `kinematics`
 //! (vehicle motion, body CG positions, velocities and accelerations, belt stretches
 //! and forces), `equations` (mass matrix, right-hand side, their solution and the
-//! linearised model), `energy` (E, V, D), `integrator` ([`Occupant`]: state,
-//! time stepping, [`Outputs`]).
+//! linearised model), `frame` (the equations at one posture and vehicle motion, each
+//! sine and cosine computed once: what the functions of `equations`, `kinematics` and
+//! `energy` and the integrator evaluate), `energy` (E, V, D), `integrator`
+//! ([`Occupant`]: state, time stepping, [`Outputs`]).
 
 mod energy;
 mod equations;
+mod frame;
 mod integrator;
 mod kinematics;
 mod params;
