@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="occupant" guid="{218cf01d-b60e-d944-b69d-4aaed48f7bd2}" description="Three-mass occupant (lower body, middle body, head and neck) on a two-spring seat belt, driven by the vehicle motion" author="crash co-simulation FMUs project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2cs 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="occupant" guid="{3f668d29-9a30-97ad-1838-263ab8a80910}" description="Three-mass occupant (lower body, middle body, head and neck) on a two-spring seat belt, driven by the vehicle motion" author="crash co-simulation FMUs project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2cs 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="occupant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
@@ -233,8 +233,8 @@
       <Real unit="m/s2" min="0" max="100" start="9.81"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="internal_step" valueReference="52" description="Internal central-difference step; must also satisfy internal_step * omega_max &lt;= 1 (project default 1e-5 s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-9" max="0.01" start="1e-5"/>
+    <ScalarVariable name="internal_step" valueReference="52" description="Internal central-difference step; must also satisfy internal_step * omega_max &lt;= 1 (project default 1e-4 s: the study's peaks move by &lt; 0.001 % from 1e-5 s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-9" max="0.01" start="0.0001"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

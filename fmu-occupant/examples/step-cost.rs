@@ -1,5 +1,5 @@
 //! Cost of the occupant's internal step in-process, ns: `Occupant::advance` over one
-//! `internal_step` (1e-5 s) and over a 1 ms communication step (100 sub-steps), under the
+//! `internal_step` and over a 1 ms communication step (1e-3 / internal_step sub-steps), under the
 //! crash-like load of the bench (the car decelerating at 30 g and pitching). The time is the
 //! thread's time on the CPU (`/proc/thread-self/schedstat`, wall time where it is missing), the
 //! best of 15 repetitions, so that other load on the machine counts least.
@@ -32,8 +32,8 @@ fn main() {
     };
     let p = OccupantParams::default();
     for (what, h, n) in [
-        ("one sub-step (1e-5 s)", p.internal_step, 200_000),
-        ("one 1 ms communication step", 1e-3, 2_000),
+        ("one sub-step", p.internal_step, 200_000),
+        ("one 1 ms communication step", 1e-3, 20_000),
     ] {
         let mut best = f64::INFINITY;
         for _ in 0..15 {

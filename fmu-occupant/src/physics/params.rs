@@ -126,13 +126,18 @@ pub struct OccupantParams {
     #[fmi(start = 9.81, unit = "m/s2", min = 0.0, max = 100.0)]
     pub gravity: f64,
     /// Internal central-difference step; must also satisfy internal_step * omega_max <= 1 (project
-    /// default 1e-5 s)
+    /// default 1e-4 s: the study's peaks move by < 0.001 % from 1e-5 s)
     ///
-    /// Internal integration step of the central-difference scheme, s. Source: project default 1e-5
-    /// s: far below the explicit stability limit 2 / ω_max (ω_max ≈ 60 rad/s for the fastest
-    /// linearised mode with the defaults) and short against the millisecond features of a crash
-    /// pulse. it must also satisfy `internal_step · ω_max <= 1` (checked by [`Occupant::new`]).
-    #[fmi(start = 1e-5, unit = "s", min = 1e-9, max = 1e-2)]
+    /// Internal integration step of the central-difference scheme, s. Source: project default 1e-4
+    /// s, from a convergence study of the crash study (`crashsim study`, every peak of
+    /// `summary.json`, six scenarios) against 1e-5 s, the default before: at 2e-5, 5e-5 and 1e-4 s
+    /// the largest change of any peak is 0.00002 %, 0.00017 % and 0.00072 % (the criterion was
+    /// 0.05 %; see the crate README). 1e-4 s divides the study's communication steps 1e-3 and
+    /// 1e-4 s, so a step is a whole number of sub-steps; it is far below the explicit stability
+    /// limit 2 / ω_max (ω_max ≈ 60 rad/s for the fastest linearised mode with the defaults) and
+    /// short against the millisecond features of a crash pulse. It must also satisfy
+    /// `internal_step · ω_max <= 1` (checked by [`Occupant::new`]).
+    #[fmi(start = 1e-4, unit = "s", min = 1e-9, max = 1e-2)]
     pub internal_step: f64,
 }
 

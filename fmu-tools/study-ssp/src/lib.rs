@@ -9,7 +9,7 @@ pub fn study_components() -> Vec<ssp::Component> {
     vec![
         ssp::Component::of::<abs::Abs>("controller", vec![("sample_period", 1e-3)]),
         ssp::Component::of::<vehicle::VehicleFmu>("vehicle", vec![("internal_step", 1e-5)]),
-        ssp::Component::of::<occupant::OccupantFmu>("occupant", vec![("internal_step", 1e-5)]),
+        ssp::Component::of::<occupant::OccupantFmu>("occupant", vec![("internal_step", 1e-4)]),
     ]
 }
 
