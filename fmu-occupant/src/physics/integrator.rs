@@ -2,8 +2,9 @@
 //! central-difference (kick-drift-kick) time stepping inside a communication step, and
 //! the [`Outputs`].
 
-use super::energy::{dissipation, kinetic_energy, potential_energy};
+use super::energy::{kinetic_energy, potential_energy};
 use super::equations::{accelerations, linearised_eigenvalues, mass_matrix};
+use super::frame::{solve, Coefficients, Frame};
 use super::kinematics::{
     belt_forces, belt_stretch, cg_accelerations, longitudinal_upper_cg, VehicleMotion,
 };
@@ -158,15 +159,15 @@ pub struct Occupant {
     qddot: [f64; 3],
     motion: VehicleMotion,
     x_m3_start: f64,
-    x_start: f64,
     energy_dissipated: f64,
 }
 
 impl Occupant {
     /// Occupant sitting upright (θ2 = θ3 = 0, no angular rates), moving with the
-    /// vehicle (ẋ1 = v) with the belts at rest: x1 = x + the stiffness-weighted
-    /// mean of the two slacks (x1 = x with zero slack), which leaves no net belt
-    /// force on x1.
+    /// vehicle (u̇ = 0, i.e. ẋ1 = v) with the belts at rest: u = x1 - x = the
+    /// stiffness-weighted mean of the two slacks (zero with zero slack), which leaves no
+    /// net belt force on the lower body. The state does not depend on `motion`, which
+    /// only sets the absolute outputs at the start (`x1`, `x1_dot`, the energies).
     pub fn new(params: OccupantParams, motion: &VehicleMotion) -> Result<Self, String> {
         let (k1, k2) = (params.belt_stiffness_lower(), params.belt_stiffness_upper());
         let offset = if k1 + k2 > 0.0 {
@@ -174,17 +175,12 @@ impl Occupant {
         } else {
             params.slack_lower
         };
-        Self::with_state(
-            params,
-            motion,
-            [motion.x + offset, 0.0, 0.0],
-            [motion.v, 0.0, 0.0],
-        )
+        Self::with_state(params, motion, [offset, 0.0, 0.0], [0.0; 3])
     }
 
-    /// Occupant in an arbitrary initial state `q = (x1, θ2, θ3)`,
-    /// `qdot = (ẋ1, θ̇2, θ̇3)` (absolute x1 and ẋ1). The head displacement output is
-    /// measured from this state.
+    /// Occupant in an arbitrary initial state relative to the vehicle, `q = (u, θ2, θ3)`,
+    /// `qdot = (u̇, θ̇2, θ̇3)` with `u = x1 - x`. The head displacement output is measured
+    /// from this state.
     pub fn with_state(
         params: OccupantParams,
         motion: &VehicleMotion,
@@ -235,7 +231,6 @@ impl Occupant {
             qddot: qdd.into(),
             motion: *motion,
             x_m3_start,
-            x_start: motion.x,
             energy_dissipated: 0.0,
         })
     }
@@ -256,12 +251,12 @@ impl Occupant {
         self.time
     }
 
-    /// Generalised coordinates `(x1, θ2, θ3)`.
+    /// Generalised coordinates relative to the vehicle, `(u, θ2, θ3)` with `u = x1 - x`.
     pub fn q(&self) -> [f64; 3] {
         self.q
     }
 
-    /// Generalised velocities `(ẋ1, θ̇2, θ̇3)`.
+    /// Generalised velocities relative to the vehicle, `(u̇, θ̇2, θ̇3)`.
     pub fn qdot(&self) -> [f64; 3] {
         self.qdot
     }
@@ -301,8 +296,12 @@ impl Occupant {
         let mut dissipated = self.energy_dissipated;
         let mut s0 = 0.0;
         let mut m0 = *start;
-        let mut a0 = accelerations(p, &q, &v, &m0)?;
-        let mut power0 = 2.0 * dissipation(p, &q, &v, &m0);
+        // The parameters' combinations once per step; the posture's trigonometry and the
+        // inverse mass matrix once per sub-step, for its three evaluations of the accelerations.
+        let coef = Coefficients::new(p);
+        let frame = Frame::new(&coef, &q, &m0);
+        let mut a0 = solve(&frame, &frame.inverse_mass_matrix()?, &q, &v)?;
+        let mut power0 = 2.0 * frame.dissipation(&v);
         for k in 1..=n_steps {
             let s1 = if k == n_steps { h } else { k as f64 * dt };
             let step = s1 - s0;
@@ -310,17 +309,19 @@ impl Occupant {
             // kick - drift
             let v_half = v + 0.5 * step * a0;
             q += step * v_half;
+            flush(&mut q);
+            let frame = Frame::new(&coef, &q, &m1);
+            let inverse = frame.inverse_mass_matrix()?;
             // closing kick: the velocity-dependent forces are evaluated explicitly
             // at a predicted end velocity, then once more at the corrected one.
-            let a_pred = accelerations(p, &q, &v_half, &m1)?;
+            let a_pred = solve(&frame, &inverse, &q, &v_half)?;
             let v_pred = v_half + 0.5 * step * a_pred;
-            let a_corr = accelerations(p, &q, &v_pred, &m1)?;
+            let a_corr = solve(&frame, &inverse, &q, &v_pred)?;
             v = v_half + 0.5 * step * a_corr;
-            flush(&mut q);
             flush(&mut v);
             // start of the next sub-step (and the end-of-step accelerations)
-            a0 = accelerations(p, &q, &v, &m1)?;
-            let power1 = 2.0 * dissipation(p, &q, &v, &m1);
+            a0 = solve(&frame, &inverse, &q, &v)?;
+            let power1 = 2.0 * frame.dissipation(&v);
             dissipated += 0.5 * step * (power0 + power1);
             power0 = power1;
             s0 = s1;
@@ -360,9 +361,9 @@ impl Occupant {
         let (s3, c3) = q[2].sin_cos();
         let (fx, fy) = (p.m3 * acc[2].0, p.m3 * (acc[2].1 + p.gravity));
         Outputs {
-            x1: q[0],
-            x1_dot: qd[0],
-            x1_ddot: qdd[0],
+            x1: m.x + q[0],
+            x1_dot: m.v + qd[0],
+            x1_ddot: m.a + qdd[0],
             theta2: q[1],
             theta2_dot: qd[1],
             theta2_ddot: qdd[1],
@@ -373,9 +374,7 @@ impl Occupant {
             neck_angle_ddot: qdd[2] - qdd[1],
             lower_body_displacement: d1,
             upper_belt_stretch: d2,
-            head_displacement: longitudinal_upper_cg(p, &q, m.theta)
-                - self.x_m3_start
-                - (m.x - self.x_start),
+            head_displacement: longitudinal_upper_cg(p, &q, m.theta) - self.x_m3_start,
             belt_force_lower: fl,
             belt_force_upper: fu,
             head_acceleration: norm(acc[2]),
