@@ -102,8 +102,10 @@ def crashsim_peaks(results: Path, sid: str) -> dict[str, float]:
     return {key: summary[key]["value"] for key, *_ in PEAKS}
 
 
-def run_simulate_ssp(results: Path, sid: str, step: float) -> tuple[dict[str, float], float]:
-    """FMPy's SSP master on dist/crash.ssp with ``<id>.ssv``; (peaks, seconds)."""
+def run_simulate_ssp(results: Path, sid: str, step: float,
+                     sample_interval: float | None = None) -> tuple[dict[str, float], float]:
+    """FMPy's SSP master on dist/crash.ssp with ``<id>.ssv``; (peaks, seconds). With
+    ``sample_interval`` the peaks are taken at its multiples only (as crashsim samples them)."""
     from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import read_ssv as fmpy_read_ssv
 
@@ -117,8 +119,12 @@ def run_simulate_ssp(results: Path, sid: str, step: float) -> tuple[dict[str, fl
     )
     dt = time.perf_counter() - t0
     # simulate_ssp labels a row with the start of the step whose outputs it holds.
-    t_after = r["time"] + step - precrash
-    return peaks(t_after, {n: r[n] for n in r.dtype.names}), dt
+    t_end = r["time"] + step
+    if sample_interval is not None:
+        k = np.round(t_end / sample_interval)
+        r = r[np.abs(t_end - k * sample_interval) < 1e-3 * step]
+        t_end = r["time"] + step
+    return peaks(t_end - precrash, {n: r[n] for n in r.dtype.names}), dt
 
 
 def build_container(out: Path, step: float) -> Path:
