@@ -260,8 +260,21 @@ impl<'p> Mono<'p> {
         settings: Settings,
         sink: &mut Sink,
     ) -> Result<(), Error> {
-        cosim::run_units(self.plan, overrides, settings, sink, &mut |i| {
-            Ok((self.makers[i])(&self.plan.names[i]))
+        self.run_plan(self.plan, overrides, settings, sink)
+    }
+
+    /// [`Mono::run`] on `plan`: the system's plan or one [`Plan::restricted`] to some of its
+    /// components (each gets the model of the system's component of the same name).
+    pub fn run_plan(
+        &self,
+        plan: &Plan,
+        overrides: &Overrides,
+        settings: Settings,
+        sink: &mut Sink,
+    ) -> Result<(), Error> {
+        cosim::run_units(plan, overrides, settings, sink, &mut |i| {
+            let k = self.plan.component(&plan.names[i])?;
+            Ok((self.makers[k])(&plan.names[i]))
         })
     }
 }
@@ -277,12 +290,19 @@ pub struct Work {
 /// A master: runs a system with overrides and settings, streaming rows (the shape of
 /// `crashsim::cosim::run`).
 pub trait Master {
-    fn run(&self, overrides: &Overrides, settings: Settings, sink: &mut Sink) -> Result<(), Error>;
+    /// Runs `plan` (the system's, or one restricted to some of its components).
+    fn run(
+        &self,
+        plan: &Plan,
+        overrides: &Overrides,
+        settings: Settings,
+        sink: &mut Sink,
+    ) -> Result<(), Error>;
 }
 
 impl Master for Mono<'_> {
-    fn run(&self, o: &Overrides, s: Settings, sink: &mut Sink) -> Result<(), Error> {
-        Mono::run(self, o, s, sink)
+    fn run(&self, p: &Plan, o: &Overrides, s: Settings, sink: &mut Sink) -> Result<(), Error> {
+        Mono::run_plan(self, p, o, s, sink)
     }
 }
 
@@ -290,14 +310,15 @@ impl Master for Mono<'_> {
 pub struct Cosim<'a>(pub &'a Plan);
 
 impl Master for Cosim<'_> {
-    fn run(&self, o: &Overrides, s: Settings, sink: &mut Sink) -> Result<(), Error> {
-        cosim::run(self.0, o, s, sink)
+    fn run(&self, p: &Plan, o: &Overrides, s: Settings, sink: &mut Sink) -> Result<(), Error> {
+        cosim::run(p, o, s, sink)
     }
 }
 
 fn counted(
     m: &dyn Master,
     work: &mut Work,
+    p: &Plan,
     o: &Overrides,
     s: Settings,
     sink: &mut Sink,
@@ -305,7 +326,7 @@ fn counted(
     work.runs += 1;
     work.simulated_s += s.stop - s.start;
     work.steps += s.steps();
-    m.run(o, s, sink)
+    m.run(p, o, s, sink)
 }
 
 /// `crashsim::study::resolve` over any master (the same search function).
@@ -315,8 +336,8 @@ pub fn resolve(
     scenario: &Scenario,
     work: &mut Work,
 ) -> Result<Resolved, Error> {
-    study::resolve_with(plan, scenario, &mut |o, s, sink| {
-        counted(m, work, o, s, sink)
+    study::resolve_with(plan, scenario, &mut |p, o, s, sink| {
+        counted(m, work, p, o, s, sink)
     })
 }
 
@@ -331,7 +352,7 @@ pub fn run_scenario(
     study::run_scenario_with(
         plan,
         scenario,
-        &mut |o, s, sink| counted(m, work, o, s, sink),
+        &mut |p, o, s, sink| counted(m, work, p, o, s, sink),
         &mut |_, _| Ok(()),
     )
 }

@@ -106,7 +106,10 @@ fn the_monolithic_master_refuses_what_it_cannot_run_in_process() {
     // An FMU whose variables are not those of the model linked for its identifier.
     let (study, mut stale) = bench::load_study().unwrap();
     let renamed_var = stale.fmus[1].vars[0].name.clone() + "_old";
-    stale.fmus[1].vars[0].name = renamed_var.clone();
+    std::sync::Arc::get_mut(&mut stale.fmus[1])
+        .expect("the plan's only handle on its FMU")
+        .vars[0]
+        .name = renamed_var.clone();
     let e = Mono::new(&study, &stale).err().expect("refused").0;
     assert!(
         e.contains("component vehicle")

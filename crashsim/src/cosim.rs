@@ -106,14 +106,76 @@ pub fn run_refined(
     refine: Refine,
     sink: &mut Sink,
 ) -> Result<(), Error> {
-    let grid = Grid::new(&settings, Some(refine))?;
-    run_on(plan, overrides, grid, &settings, sink, &mut |i| {
+    run_units_refined(plan, overrides, settings, refine, sink, &mut |i| {
         Ok(Box::new(Instance::new(
             &plan.fmus[i],
             &plan.names[i],
             false,
         )?))
     })
+}
+
+/// [`run_refined`] with the units `instantiate` makes.
+pub fn run_units_refined<'p>(
+    plan: &'p Plan,
+    overrides: &Overrides,
+    settings: Settings,
+    refine: Refine,
+    sink: &mut Sink,
+    instantiate: &mut Instantiate<'_, 'p>,
+) -> Result<(), Error> {
+    let grid = Grid::new(&settings, Some(refine))?;
+    run_on(plan, overrides, grid, &settings, sink, instantiate)
+}
+
+/// [`run_units`], and then the run from `refine.from` on once more with the finer step, from
+/// the units' states at `refine.from` (`fmi2GetFMUstate` there, `fmi2SetFMUstate` after the
+/// run): `sink` receives the run, `fine` the points of the refined run from `refine.from` on,
+/// bit-identical to those of [`run_units_refined`] (the state of a run at a communication
+/// point is the units' states and the last outputs read). Returns `Ok(false)`, without calling
+/// `fine`, if a unit cannot save its state: the caller then makes the refined run.
+pub fn run_units_then_refined<'p>(
+    plan: &'p Plan,
+    overrides: &Overrides,
+    settings: Settings,
+    refine: Refine,
+    sink: &mut Sink,
+    fine: &mut Sink,
+    instantiate: &mut Instantiate<'_, 'p>,
+) -> Result<bool, Error> {
+    let grid = Grid::new(&settings, None)?;
+    let fine_grid = Grid::new(&settings, Some(refine))?;
+    let (ks, _, _) = fine_grid.fine.expect("a refined grid");
+    // The FMUs are told the later of the two runs' stop times.
+    let told = Grid {
+        stop: grid.stop.max(fine_grid.stop),
+        fine: None,
+        ..grid
+    };
+    let units = set_up(plan, overrides, &told, instantiate)?;
+    let mut system = Coupled::new(plan, units, &settings);
+    system.initialize(grid.start)?;
+    sink(grid.start, &system.curr)?;
+    let mut saved = None;
+    for k in 0..grid.steps {
+        if k == ks {
+            saved = system.save(grid.time(k))?;
+        }
+        system.step(grid.time(k), grid.step(k))?;
+        sink(grid.time(k + 1), &system.curr)?;
+    }
+    let Some(row) = saved else {
+        system.terminate()?;
+        return Ok(false);
+    };
+    system.restore(row, fine_grid.time(ks))?;
+    fine(fine_grid.time(ks), &system.curr)?;
+    for k in ks..fine_grid.steps {
+        system.step(fine_grid.time(k), fine_grid.step(k))?;
+        fine(fine_grid.time(k + 1), &system.curr)?;
+    }
+    system.terminate()?;
+    Ok(true)
 }
 
 fn run_on<'p>(
@@ -137,6 +199,7 @@ fn run_on<'p>(
 
 /// The communication points of a run: `t_k = start + k·h` for `k = 0..=steps`; with a
 /// refinement, `t_k = t_s + (k − k_s)·h_f` from the `k_s`-th point `t_s` on.
+#[derive(Clone, Copy)]
 struct Grid {
     start: f64,
     h: f64,
@@ -333,6 +396,30 @@ impl<'p> Coupled<'p> {
             self.units[i].do_step(t, self.h).map_err(at(t))?;
             self.read_outputs(i).map_err(at(t + self.h))?;
         }
+        Ok(())
+    }
+
+    /// Saves every unit's state at `t` (a communication point) and returns the outputs read
+    /// there; `None` if a unit cannot save its state.
+    fn save(&mut self, t: f64) -> Result<Option<Vec<f64>>, Error> {
+        for unit in self.units.iter_mut() {
+            if !unit
+                .save_state()
+                .map_err(|e| Error::new(format!("at t = {t}: {e}")))?
+            {
+                return Ok(None);
+            }
+        }
+        Ok(Some(self.curr.clone()))
+    }
+
+    /// Restores the states [`Coupled::save`] saved at `t`, with the outputs it returned.
+    fn restore(&mut self, row: Vec<f64>, t: f64) -> Result<(), Error> {
+        for unit in self.units.iter_mut() {
+            unit.restore_state()
+                .map_err(|e| Error::new(format!("at t = {t}: {e}")))?;
+        }
+        self.curr = row;
         Ok(())
     }
 

@@ -55,6 +55,8 @@ pub struct Fmu {
     pub model_identifier: String,
     pub guid: String,
     pub can_interpolate_inputs: bool,
+    /// `canGetAndSetFMUstate`, and the binary exports the three FMU-state calls.
+    pub can_get_and_set_fmu_state: bool,
     pub vars: Vec<VarInfo>,
     by_name: HashMap<String, usize>,
     binding: b::Fmi2Binding,
@@ -188,6 +190,10 @@ impl Fmu {
                 ))));
             }
         }
+        let can_get_and_set_fmu_state = cs.can_get_and_set_fmu_state == Some(true)
+            && binding.fmi2GetFMUstate.is_ok()
+            && binding.fmi2SetFMUstate.is_ok()
+            && binding.fmi2FreeFMUstate.is_ok();
         let resource_uri =
             CString::new(import.canonical_resource_path_string()).unwrap_or_default();
         Ok(Fmu {
@@ -195,6 +201,7 @@ impl Fmu {
             model_identifier: cs.model_identifier.clone(),
             guid: md.guid.clone(),
             can_interpolate_inputs,
+            can_get_and_set_fmu_state,
             vars,
             by_name,
             binding,
@@ -215,6 +222,9 @@ pub struct Instance<'a> {
     pub name: String,
     c: b::fmi2Component,
     _callbacks: Box<b::fmi2CallbackFunctions>,
+    /// The state [`Instance::save_state`] took (null if none): while there is one, steps are
+    /// made with `noSetFMUStatePriorToCurrentPoint = false`.
+    saved: b::fmi2FMUstate,
 }
 
 fn status_name(s: b::fmi2Status) -> &'static str {
@@ -267,6 +277,7 @@ impl<'a> Instance<'a> {
             name: name.to_string(),
             c,
             _callbacks: callbacks,
+            saved: std::ptr::null_mut(),
         })
     }
 
@@ -395,15 +406,47 @@ impl<'a> Instance<'a> {
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
-        let s = unsafe { self.fmu.binding.fmi2DoStep(self.c, t, h, 1) };
+        let no_set_prior = self.saved.is_null() as b::fmi2Boolean;
+        let s = unsafe { self.fmu.binding.fmi2DoStep(self.c, t, h, no_set_prior) };
         self.check("fmi2DoStep", s)
+    }
+
+    /// `fmi2GetFMUstate` into the instance's one saved state (over the one before, if any).
+    /// `Ok(false)` if the FMU cannot (`canGetAndSetFMUstate` is not true).
+    pub fn save_state(&mut self) -> Result<bool, Error> {
+        if !self.fmu.can_get_and_set_fmu_state {
+            return Ok(false);
+        }
+        // SAFETY: `c` is live; `saved` is null or a state of this instance, which the call
+        // updates in place.
+        let s = unsafe { self.fmu.binding.fmi2GetFMUstate(self.c, &mut self.saved) };
+        self.check("fmi2GetFMUstate", s)?;
+        Ok(true)
+    }
+
+    /// `fmi2SetFMUstate` of the state [`Instance::save_state`] took.
+    pub fn restore_state(&mut self) -> Result<(), Error> {
+        if self.saved.is_null() {
+            return Err(Error::new(format!(
+                "{}: fmi2SetFMUstate: no FMU state was saved",
+                self.name
+            )));
+        }
+        // SAFETY: `saved` is a live state of this instance.
+        let s = unsafe { self.fmu.binding.fmi2SetFMUstate(self.c, self.saved) };
+        self.check("fmi2SetFMUstate", s)
     }
 }
 
 impl Drop for Instance<'_> {
     fn drop(&mut self) {
-        // SAFETY: `c` is live and freed exactly once.
-        unsafe { self.fmu.binding.fmi2FreeInstance(self.c) };
+        // SAFETY: `c` is live and freed exactly once, its saved state (if any) before it.
+        unsafe {
+            if !self.saved.is_null() {
+                self.fmu.binding.fmi2FreeFMUstate(self.c, &mut self.saved);
+            }
+            self.fmu.binding.fmi2FreeInstance(self.c)
+        };
     }
 }
 

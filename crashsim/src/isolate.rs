@@ -15,7 +15,7 @@
 //! which stops the children and cleans up), dies with its parent (`PR_SET_PDEATHSIG`), writes no
 //! core file, and unpacks its FMUs under the study's staging folder (`TMPDIR`).
 
-use crate::cosim::{self, Plan};
+use crate::cosim::Plan;
 use crate::fmu::Instance;
 use crate::scenario::Scenario;
 use crate::ssd::System;
@@ -149,10 +149,12 @@ pub enum Call {
     DoStep,
     Terminate,
     FreeInstance,
+    GetFmuState,
+    SetFmuState,
 }
 
 impl Call {
-    const ALL: [Call; 15] = [
+    const ALL: [Call; 17] = [
         Call::Load,
         Call::Instantiate,
         Call::SetupExperiment,
@@ -168,6 +170,8 @@ impl Call {
         Call::DoStep,
         Call::Terminate,
         Call::FreeInstance,
+        Call::GetFmuState,
+        Call::SetFmuState,
     ];
 
     pub fn name(self) -> &'static str {
@@ -187,6 +191,8 @@ impl Call {
             Call::DoStep => "fmi2DoStep",
             Call::Terminate => "fmi2Terminate",
             Call::FreeInstance => "fmi2FreeInstance",
+            Call::GetFmuState => "fmi2GetFMUstate",
+            Call::SetFmuState => "fmi2SetFMUstate",
         }
     }
 
@@ -304,17 +310,21 @@ struct Traced<'p> {
     index: u64,
     /// The instance's simulation time: the start, then the end of each step done.
     time: f64,
+    /// The time of the state saved last.
+    saved_time: f64,
 }
 
 impl<'p> Traced<'p> {
-    fn new(plan: &'p Plan, i: usize) -> Result<Traced<'p>, Error> {
-        trace::enter(i as u64, Call::Instantiate, 0.0);
+    /// Instantiates component `i` of `plan`, recorded as component `index` of the system.
+    fn new(plan: &'p Plan, i: usize, index: usize) -> Result<Traced<'p>, Error> {
+        trace::enter(index as u64, Call::Instantiate, 0.0);
         let inner = Instance::new(&plan.fmus[i], &plan.names[i], false)?;
         trace::leave();
         Ok(Traced {
             inner: std::mem::ManuallyDrop::new(inner),
-            index: i as u64,
+            index: index as u64,
             time: 0.0,
+            saved_time: 0.0,
         })
     }
 
@@ -361,6 +371,16 @@ impl Unit for Traced<'_> {
             self.time = t + h;
         }
         r
+    }
+    fn save_state(&mut self) -> Result<bool, Error> {
+        let r = self.call(Call::GetFmuState, |u| u.save_state());
+        self.saved_time = self.time;
+        r
+    }
+    fn restore_state(&mut self) -> Result<(), Error> {
+        self.call(Call::SetFmuState, |u| u.restore_state())?;
+        self.time = self.saved_time;
+        Ok(())
     }
     crate::unit::unit_calls!(traced_call);
 }
@@ -412,10 +432,10 @@ fn run_job(job: &Job) -> Result<Outcome, Error> {
                 &job.scenario,
                 Some(&job.csv),
                 job.step,
-                &mut |o, s, sink| {
-                    cosim::run_units(&plan, o, s, sink, &mut |i| {
-                        Ok(Box::new(Traced::new(&plan, i)?))
-                    })
+                &mut |p, i| {
+                    // The record names components by their index in the whole system.
+                    let index = plan.component(&p.names[i])?;
+                    Ok(Box::new(Traced::new(p, i, index)?))
                 },
             )
         })

@@ -11,6 +11,7 @@ use crate::fmu::{Fmu, Ty, VarInfo};
 use crate::ssd::{Component, Connection, System, Value};
 use crate::Error;
 use std::collections::HashMap;
+use std::sync::Arc;
 
 /// One input of a component and the output it is fed from.
 #[derive(Clone, Debug)]
@@ -27,7 +28,8 @@ pub struct Link {
 /// The loaded FMUs of a system, checked against its connections.
 pub struct Plan {
     pub names: Vec<String>,
-    pub fmus: Vec<Fmu>,
+    /// The loaded FMUs (shared with the plans [`Plan::restricted`] makes of this one).
+    pub fmus: Vec<Arc<Fmu>>,
     /// Outputs recorded for each component (all its outputs, in modelDescription order).
     pub outputs: Vec<Vec<VarInfo>>,
     /// The inputs of each component and where they come from, in connection order.
@@ -82,7 +84,7 @@ impl Plan {
         }
         Ok(Plan {
             names,
-            fmus,
+            fmus: fmus.into_iter().map(Arc::new).collect(),
             outputs,
             links,
             parameters,
@@ -96,6 +98,55 @@ impl Plan {
                 "no component {name} (the system has {})",
                 self.names.join(", ")
             ))
+        })
+    }
+
+    /// The components whose outputs depend on those of `wanted`: these and, transitively,
+    /// every component that feeds one of their inputs, in system order. The others feed
+    /// nothing the wanted outputs depend on (in the study, the occupant: nothing it computes
+    /// goes back to the vehicle or the controller).
+    pub fn feeding(&self, wanted: &[usize]) -> Vec<usize> {
+        let mut keep = vec![false; self.names.len()];
+        let mut todo: Vec<usize> = wanted.to_vec();
+        while let Some(i) = todo.pop() {
+            if std::mem::replace(&mut keep[i], true) {
+                continue;
+            }
+            todo.extend(self.links[i].iter().map(|l| l.src));
+        }
+        (0..keep.len()).filter(|&i| keep[i]).collect()
+    }
+
+    /// The plan of the components `keep` (indices of this plan) alone, in system order: the
+    /// same FMUs, outputs, bindings and the connections between them. Every input of a kept
+    /// component must come from a kept component (as [`Plan::feeding`] gives them). A run
+    /// of it steps the kept components with the same calls and values, in the same order, as
+    /// a run of the whole system: their outputs are bit-identical.
+    pub fn restricted(&self, keep: &[usize]) -> Result<Plan, Error> {
+        let mut keep = keep.to_vec();
+        keep.sort_unstable();
+        keep.dedup();
+        let new_index = |i: usize| keep.iter().position(|&k| k == i);
+        let mut links = Vec::with_capacity(keep.len());
+        for &i in &keep {
+            let mut li = Vec::with_capacity(self.links[i].len());
+            for l in &self.links[i] {
+                let src = new_index(l.src).ok_or_else(|| {
+                    Error::new(format!(
+                        "component {} is fed by component {}, which the restricted plan leaves out",
+                        self.names[i], self.names[l.src]
+                    ))
+                })?;
+                li.push(Link { src, ..l.clone() });
+            }
+            links.push(li);
+        }
+        Ok(Plan {
+            names: keep.iter().map(|&i| self.names[i].clone()).collect(),
+            fmus: keep.iter().map(|&i| Arc::clone(&self.fmus[i])).collect(),
+            outputs: keep.iter().map(|&i| self.outputs[i].clone()).collect(),
+            links,
+            parameters: keep.iter().map(|&i| self.parameters[i].clone()).collect(),
         })
     }
 

@@ -7,8 +7,10 @@
 //! [`run_scenario_with`] and [`resolve_with`]), so that every master makes the same runs.
 
 use crate::cosim::{self, Override, Overrides, Plan, Settings, Sink};
+use crate::fmu::Instance;
 use crate::scenario::{typed, Scenario};
 use crate::ssd::Value;
+use crate::unit::Unit;
 use crate::Error;
 use serde_json::json;
 use std::io::Write;
@@ -85,20 +87,33 @@ fn v0_max(plan: &Plan) -> Result<f64, Error> {
         .unwrap_or(f64::INFINITY))
 }
 
-/// A way of running the system: overrides, settings and a sink, as [`cosim::run`] takes them
-/// (after its plan).
-pub type Runner<'a> = dyn FnMut(&Overrides, Settings, &mut Sink) -> Result<(), Error> + 'a;
+/// A way of running a system: the plan to run (the study's, or a plan
+/// [`Plan::restricted`] to some of its components), overrides, settings and a sink, as
+/// [`cosim::run`] takes them.
+pub type Runner<'a> = dyn FnMut(&Plan, &Overrides, Settings, &mut Sink) -> Result<(), Error> + 'a;
 
-/// Speed and rail-tip travel at the end of the pre-crash phase for initial speed `v0`.
+/// The plan the initial-speed search runs: the components the vehicle's outputs depend on
+/// (from the system's connections: the vehicle and the controller), without those that feed
+/// nothing back (the occupant). The vehicle's outputs are bit-identical to those of a run of
+/// the whole system ([`Plan::restricted`]).
+pub fn search_plan(plan: &Plan) -> Result<Plan, Error> {
+    let vehicle = plan.component("vehicle")?;
+    plan.restricted(&plan.feeding(&[vehicle]))
+}
+
+/// Speed and rail-tip travel at the end of the pre-crash phase for initial speed `v0`, run
+/// with `search` (a plan of [`search_plan`]; `plan` is the whole system's, for the
+/// overrides).
 fn precrash(
     plan: &Plan,
+    search: &Plan,
     scenario: &Scenario,
     v0: f64,
     run: &mut Runner,
 ) -> Result<(f64, f64), Error> {
-    let cv = plan.column("vehicle", "v")?;
-    let cu = plan.column("vehicle", "rail_tip_travel_upper")?;
-    let cl = plan.column("vehicle", "rail_tip_travel_lower")?;
+    let cv = search.column("vehicle", "v")?;
+    let cu = search.column("vehicle", "rail_tip_travel_upper")?;
+    let cl = search.column("vehicle", "rail_tip_travel_lower")?;
     let mut last = (f64::NAN, f64::NAN);
     let settings = Settings {
         start: 0.0,
@@ -106,36 +121,52 @@ fn precrash(
         step: scenario.communication_step,
         input_derivatives: true,
     };
-    run(
-        &overrides(plan, scenario, v0, FAR_AWAY)?,
-        settings,
-        &mut |_, row| {
-            last = (row[cv], row[cu].max(row[cl]));
-            Ok(())
-        },
-    )?;
+    let mut ov = overrides(plan, scenario, v0, FAR_AWAY)?;
+    ov.retain(|o| search.names.contains(&o.component));
+    run(search, &ov, settings, &mut |_, row| {
+        last = (row[cv], row[cu].max(row[cl]));
+        Ok(())
+    })?;
     Ok(last)
 }
 
 /// Finds the initial speed that gives `impact_speed` after the pre-crash phase, and the barrier
 /// distance at which the first rail then touches, with the co-simulation of `plan`.
 pub fn resolve(plan: &Plan, scenario: &Scenario) -> Result<Resolved, Error> {
-    resolve_with(plan, scenario, &mut |o, s, sink| {
-        cosim::run(plan, o, s, sink)
+    resolve_with(plan, scenario, &mut |p, o, s, sink| {
+        cosim::run(p, o, s, sink)
     })
 }
 
-/// [`resolve`] with the runs made by `run`.
+/// [`resolve`] with the runs made by `run` (on the [`search_plan`] of `plan`).
 pub fn resolve_with(plan: &Plan, scenario: &Scenario, run: &mut Runner) -> Result<Resolved, Error> {
+    let search = search_plan(plan)?;
     search_initial_speed(scenario, v0_max(plan)?, |v0| {
-        precrash(plan, scenario, v0, run)
+        precrash(plan, &search, scenario, v0, run)
     })
 }
 
-/// The initial-speed search of the study (Illinois regula falsi on a bracket), over any way of
-/// running the pre-crash phase: `precrash(v0)` gives the speed and the rail-tip travel at the
-/// end of the phase. The search stays at or below `v0_max` (the largest initial speed the
-/// vehicle accepts); a scenario that needs more is refused in its own terms.
+/// How close the search brings the speed at the end of the pre-crash phase to the impact
+/// speed, m/s. The ABS relay switches at sample instants, so that speed is not a smooth
+/// function of v0: where a switching instant moves by one sample it jumps, by up to a few
+/// 1e-3 m/s (1e-4 m/s apart in v0, end speeds scatter by about ±2e-3 m/s around the trend).
+/// Closer than that is luck, not accuracy.
+pub const SPEED_TOLERANCE: f64 = 2e-3;
+
+/// The search stops, with the end closer to the target, once its bracket on v0 is this
+/// narrow, m/s (the target then lies in a jump of the staircase).
+pub const BRACKET_WIDTH: f64 = 1e-5;
+
+/// The initial-speed search of the study, over any way of running the pre-crash phase:
+/// `precrash(v0)` gives the speed and the rail-tip travel at the end of the phase.
+///
+/// The first run, from `v0 = impact_speed`, measures the speed the phase takes away; the
+/// second starts that much faster; then secant steps, kept inside the bracket once there is
+/// one (a step that leaves it, or does not halve the error, is a bisection). The search stops
+/// at a speed within [`SPEED_TOLERANCE`] of the target, or when the bracket is
+/// [`BRACKET_WIDTH`] narrow. It stays at or below `v0_max` (the largest initial speed the
+/// vehicle accepts) and below a deceleration of 1.5 g over the whole phase; a scenario that
+/// needs more is refused in its own terms.
 pub fn search_initial_speed(
     scenario: &Scenario,
     v0_max: f64,
@@ -156,98 +187,108 @@ pub fn search_initial_speed(
             iterations: 0,
         });
     }
-    let mut f = |v0: f64| -> Result<(f64, f64), Error> {
+    let runs = std::cell::Cell::new(0u32);
+    let mut f = |v0: f64| -> Result<Point, Error> {
+        runs.set(runs.get() + 1);
         let (v, tip) = precrash(v0)?;
-        Ok((v - target, tip))
+        Ok(Point {
+            v0,
+            f: v - target,
+            tip,
+        })
+    };
+    let done = |p: Point, runs: u32| Resolved {
+        v0: p.v0,
+        barrier_distance: p.tip,
+        impact_speed: target + p.f,
+        iterations: runs,
     };
     // The controller can only take speed away: v0 = target is at or below the root, and a
     // deceleration of 1.5 g over the whole phase is above it.
-    let (mut a, (mut fa, mut tip_a)) = (target, f(target)?);
-    if fa.abs() < 1e-7 {
-        return Ok(Resolved {
-            v0: a,
-            barrier_distance: tip_a,
-            impact_speed: target + fa,
-            iterations: 1,
-        });
+    let first = f(target)?;
+    if first.f.abs() <= SPEED_TOLERANCE {
+        return Ok(done(first, 1));
     }
-    let mut b = target + 1.5 * 9.81 * scenario.precrash_time;
-    let clipped = b > v0_max;
-    if clipped {
-        b = v0_max;
-    }
-    let (mut fb, mut tip_b) = f(b)?;
-    if clipped && fa <= 0.0 && fb < 0.0 {
-        return Err(Error::new(format!(
-            "scenario {}: impact_speed = {target} m/s after precrash_time = {} s of case {} needs an initial speed above {v0_max} m/s, the largest the vehicle FMU accepts (from {v0_max} m/s the car meets the barrier at {} m/s): lower impact_speed or precrash_time",
-            scenario.id,
-            scenario.precrash_time,
-            scenario.case,
-            fb + target
-        )));
-    }
-    if !(fa <= 0.0 && fb >= 0.0) {
-        return Err(Error::new(format!(
-            "scenario {}: no initial speed in [{a}, {b}] m/s gives {target} m/s after {} s (speeds {} and {})",
-            scenario.id,
-            scenario.precrash_time,
-            fa + target,
-            fb + target
-        )));
-    }
-    // The ABS relay switches at sample instants, so the impact speed jumps (by about 1e-3 m/s)
-    // where a switching instant moves by one sample: the search narrows the bracket on v0 to
-    // 1e-6 m/s and takes the end that is closer to the target.
-    let mut side = 0;
-    for it in 2..200 {
-        if (b - a).abs() < 1e-6 {
-            let (v0, fv, tip) = if fa.abs() <= fb.abs() {
-                (a, fa, tip_a)
-            } else {
-                (b, fb, tip_b)
-            };
-            return Ok(Resolved {
-                v0,
-                barrier_distance: tip,
-                impact_speed: target + fv,
-                iterations: it,
-            });
-        }
-        let mut c = (a * fb - b * fa) / (fb - fa);
-        if !(c > a && c < b) {
-            c = 0.5 * (a + b);
-        }
-        let (fc, tip_c) = f(c)?;
-        if fc.abs() < 1e-7 {
-            return Ok(Resolved {
-                v0: c,
-                barrier_distance: tip_c,
-                impact_speed: target + fc,
-                iterations: it,
-            });
-        }
-        if (fc < 0.0) == (fa < 0.0) {
-            a = c;
-            fa = fc;
-            tip_a = tip_c;
-            if side == -1 {
-                fb /= 2.0;
-            }
-            side = -1;
+    let ceiling = target + 1.5 * 9.81 * scenario.precrash_time;
+    let top = ceiling.min(v0_max);
+    let no_root = |p: &Point| {
+        if ceiling > v0_max {
+            Error::new(format!(
+                "scenario {}: impact_speed = {target} m/s after precrash_time = {} s of case {} needs an initial speed above {v0_max} m/s, the largest the vehicle FMU accepts (from {v0_max} m/s the car meets the barrier at {} m/s): lower impact_speed or precrash_time",
+                scenario.id,
+                scenario.precrash_time,
+                scenario.case,
+                p.f + target
+            ))
         } else {
-            b = c;
-            fb = fc;
-            tip_b = tip_c;
-            if side == 1 {
-                fa /= 2.0;
-            }
-            side = 1;
+            Error::new(format!(
+                "scenario {}: no initial speed in [{target}, {}] m/s gives {target} m/s after {} s (speeds {} and {})",
+                scenario.id,
+                p.v0,
+                scenario.precrash_time,
+                first.f + target,
+                p.f + target
+            ))
         }
+    };
+    if first.f > 0.0 {
+        return Err(Error::new(format!(
+            "scenario {}: no initial speed in [{target}, {top}] m/s gives {target} m/s after {} s (from {target} m/s the car meets the barrier at {} m/s: faster than it started)",
+            scenario.id,
+            scenario.precrash_time,
+            first.f + target
+        )));
     }
-    Err(Error::new(format!(
-        "scenario {}: the initial-speed search did not converge",
-        scenario.id
-    )))
+    let (mut lo, mut hi) = (first, None::<Point>);
+    // Start faster by the speed the phase took away.
+    let (mut prev, mut cur) = (first, f((target - first.f).min(top))?);
+    loop {
+        if cur.f.abs() <= SPEED_TOLERANCE {
+            return Ok(done(cur, runs.get()));
+        }
+        if cur.f < 0.0 {
+            lo = cur;
+        } else {
+            hi = Some(cur);
+        }
+        let Some(h) = hi else {
+            if cur.v0 >= top {
+                return Err(no_root(&cur));
+            }
+            // Still below the root: a secant step (at least the speed still missing), up to
+            // the ceiling.
+            let slope = (cur.f - prev.f) / (cur.v0 - prev.v0);
+            let mut c = cur.v0 - cur.f / slope;
+            if !(slope > 0.0 && c.is_finite()) {
+                c = cur.v0 - cur.f;
+            }
+            (prev, cur) = (cur, f(c.min(top))?);
+            continue;
+        };
+        if h.v0 - lo.v0 < BRACKET_WIDTH {
+            let best = if lo.f.abs() <= h.f.abs() { lo } else { h };
+            return Ok(done(best, runs.get()));
+        }
+        if runs.get() >= 100 {
+            return Err(Error::new(format!(
+                "scenario {}: the initial-speed search did not converge",
+                scenario.id
+            )));
+        }
+        let mut c = cur.v0 - cur.f * (cur.v0 - prev.v0) / (cur.f - prev.f);
+        if !(c > lo.v0 && c < h.v0) || cur.f.abs() > 0.5 * prev.f.abs() {
+            c = 0.5 * (lo.v0 + h.v0);
+        }
+        (prev, cur) = (cur, f(c)?);
+    }
+}
+
+/// One run of the search: the initial speed, the speed's miss and the rail-tip travel.
+#[derive(Clone, Copy, Debug)]
+struct Point {
+    v0: f64,
+    f: f64,
+    tip: f64,
 }
 
 /// A peak: its value and the time after impact at which it occurs.
@@ -415,20 +456,30 @@ pub fn run_scenario(
     csv: Option<&Path>,
     step_override: Option<f64>,
 ) -> Result<Outcome, Error> {
-    run_scenario_through(plan, scenario, csv, step_override, &mut |o, s, sink| {
-        cosim::run(plan, o, s, sink)
+    run_scenario_through(plan, scenario, csv, step_override, &mut |p, i| {
+        Ok(Box::new(Instance::new(&p.fmus[i], &p.names[i], false)?))
     })
 }
 
-/// [`run_scenario`] with the runs made by `run` (the study's child processes pass
-/// [`cosim::run_units`] over FMU instances that record each FMI call, see
-/// [`crate::isolate`]).
+/// Makes the unit of component `i` of a plan (the study's, or one [`Plan::restricted`] to
+/// some of its components), freshly instantiated.
+pub type MakeUnit<'a> =
+    dyn for<'q> FnMut(&'q Plan, usize) -> Result<Box<dyn Unit + 'q>, Error> + 'a;
+
+/// [`run_scenario`] with the units `make` makes (the study's child processes make FMU
+/// instances that record each FMI call, see [`crate::isolate`]).
+///
+/// With a CSV, the criteria run ([`criteria_record`]) is the full run's continuation from the
+/// impact with the finer step: the full run saves the FMUs' states at the impact
+/// (`fmi2GetFMUstate`) and restores them after its end, so the pre-crash phase runs once
+/// (same numbers: [`cosim::run_units_then_refined`]); if an FMU cannot save its state, the
+/// criteria run is made from the start.
 pub fn run_scenario_through(
     plan: &Plan,
     scenario: &Scenario,
     csv: Option<&Path>,
     step_override: Option<f64>,
-    run: &mut Runner,
+    make: &mut MakeUnit,
 ) -> Result<Outcome, Error> {
     let mut scenario = scenario.clone();
     if let Some(h) = step_override {
@@ -436,23 +487,44 @@ pub fn run_scenario_through(
     }
     // Validated with the step it runs with (the step has the range of a scenario's).
     scenario.validate()?;
-    // The CSV file is created with the full run's first row (after the search).
+    let mut run = |p: &Plan, o: &Overrides, s: Settings, sink: &mut Sink| {
+        cosim::run_units(p, o, s, sink, &mut |i| make(p, i))
+    };
+    let Some(csv) = csv else {
+        return run_scenario_with(plan, &scenario, &mut run, &mut |_, _| Ok(()));
+    };
+    let resolved = resolve_with(plan, &scenario, &mut run)?;
+    let mut tracker = Tracker::new(plan, &scenario)?;
+    let ov = overrides(plan, &scenario, resolved.v0, resolved.barrier_distance)?;
+    // The CSV file is created with the full run's first row.
     let mut writer: Option<CsvWriter> = None;
-    let outcome = run_scenario_with(plan, &scenario, run, &mut |t, row| {
-        let Some(p) = csv else { return Ok(()) };
-        if writer.is_none() {
-            writer = Some(CsvWriter::create(p, plan)?);
-        }
-        writer.as_mut().expect("just created").row(t, row)
-    })?;
+    let mut record = CriteriaRecord::new(plan, &scenario);
+    let refined = cosim::run_units_then_refined(
+        plan,
+        &ov,
+        full_run_settings(&scenario),
+        record.refine,
+        &mut |t, row| {
+            tracker.observe(t, row);
+            if writer.is_none() {
+                writer = Some(CsvWriter::create(csv, plan)?);
+            }
+            writer.as_mut().expect("just created").row(t, row)
+        },
+        &mut |t, row| record.push(t, row),
+        &mut |i| make(plan, i),
+    )?;
     if let Some(w) = writer {
         w.finish()?;
     }
-    let mut outcome = outcome;
-    if let Some(p) = csv {
-        let dir = p.parent().unwrap_or(Path::new("."));
-        outcome.criteria = Some(criteria_outputs(plan, &outcome, dir)?);
-    }
+    let mut outcome = tracker.finish(scenario, resolved);
+    let table = if refined {
+        record.table
+    } else {
+        criteria_record_through(plan, &outcome, make)?
+    };
+    let dir = csv.parent().unwrap_or(Path::new("."));
+    outcome.criteria = Some(criteria_outputs_of(&outcome, table, dir)?);
     Ok(outcome)
 }
 
@@ -460,38 +532,84 @@ pub fn run_scenario_through(
 /// filter of the head acceleration needs (`criteria::filter`).
 pub const CRITERIA_STEP: f64 = 1e-4;
 
-/// The criteria run of a resolved scenario: the same run as the study's (same v0, barrier and
-/// communication steps, so the same numbers) up to the impact, then communication steps of
-/// [`CRITERIA_STEP`]. Returns every output from the impact on (`time` first, as in the CSV).
-pub fn criteria_record(plan: &Plan, o: &Outcome) -> Result<criteria::csv::Table, Error> {
-    let sc = &o.scenario;
-    let ov = overrides(plan, sc, o.resolved.v0, o.resolved.barrier_distance)?;
-    let mut names = vec![criteria::report::columns::TIME.to_string()];
-    names.extend(plan.columns());
-    let mut columns: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
-    let refine = cosim::Refine {
-        from: sc.precrash_time,
-        step: CRITERIA_STEP.min(sc.communication_step),
-    };
-    cosim::run_refined(plan, &ov, full_run_settings(sc), refine, &mut |t, row| {
-        if t >= sc.precrash_time - 1e-12 {
+/// The outputs of a criteria run from the impact on, as they come.
+struct CriteriaRecord {
+    refine: cosim::Refine,
+    t_impact: f64,
+    table: criteria::csv::Table,
+}
+
+impl CriteriaRecord {
+    fn new(plan: &Plan, sc: &Scenario) -> CriteriaRecord {
+        let mut names = vec![criteria::report::columns::TIME.to_string()];
+        names.extend(plan.columns());
+        let columns: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
+        CriteriaRecord {
+            refine: cosim::Refine {
+                from: sc.precrash_time,
+                step: CRITERIA_STEP.min(sc.communication_step),
+            },
+            t_impact: sc.precrash_time,
+            table: criteria::csv::Table { names, columns },
+        }
+    }
+
+    fn push(&mut self, t: f64, row: &[f64]) -> Result<(), Error> {
+        if t >= self.t_impact - 1e-12 {
+            let columns = &mut self.table.columns;
             columns[0].push(t);
             for (c, v) in columns[1..].iter_mut().zip(row) {
                 c.push(*v);
             }
         }
         Ok(())
-    })?;
-    Ok(criteria::csv::Table { names, columns })
+    }
+}
+
+/// The criteria run of a resolved scenario: the same run as the study's (same v0, barrier and
+/// communication steps, so the same numbers) up to the impact, then communication steps of
+/// [`CRITERIA_STEP`]. Returns every output from the impact on (`time` first, as in the CSV).
+pub fn criteria_record(plan: &Plan, o: &Outcome) -> Result<criteria::csv::Table, Error> {
+    criteria_record_through(plan, o, &mut |p, i| {
+        Ok(Box::new(Instance::new(&p.fmus[i], &p.names[i], false)?))
+    })
+}
+
+/// [`criteria_record`] with the units `make` makes.
+fn criteria_record_through(
+    plan: &Plan,
+    o: &Outcome,
+    make: &mut MakeUnit,
+) -> Result<criteria::csv::Table, Error> {
+    let sc = &o.scenario;
+    let ov = overrides(plan, sc, o.resolved.v0, o.resolved.barrier_distance)?;
+    let mut record = CriteriaRecord::new(plan, sc);
+    cosim::run_units_refined(
+        plan,
+        &ov,
+        full_run_settings(sc),
+        record.refine,
+        &mut |t, row| record.push(t, row),
+        &mut |i| make(plan, i),
+    )?;
+    Ok(record.table)
 }
 
 /// Makes the criteria run of `o` and writes, in `dir`: `<id>_10khz.csv` (every output from the
 /// impact on) and the ISO-MME 1.6 data set `isomme/<id>/`; returns the criteria JSON (what
 /// `crashsim criteria <id>_10khz.csv` prints) with where the record is.
 pub fn criteria_outputs(plan: &Plan, o: &Outcome, dir: &Path) -> Result<serde_json::Value, Error> {
+    criteria_outputs_of(o, criteria_record(plan, o)?, dir)
+}
+
+/// [`criteria_outputs`] of the criteria run's record `tab`.
+fn criteria_outputs_of(
+    o: &Outcome,
+    tab: criteria::csv::Table,
+    dir: &Path,
+) -> Result<serde_json::Value, Error> {
     let id = &o.scenario.id;
     let crit = |e: criteria::Error| Error::new(format!("scenario {id}: criteria: {e}"));
-    let tab = criteria_record(plan, o)?;
     let csv = dir.join(format!("{id}_10khz.csv"));
     write_table(&csv, &tab)?;
     let ch = criteria::report::Channels::from_table(&tab, None).map_err(crit)?;
@@ -566,7 +684,7 @@ pub fn run_scenario_with(
     let resolved = resolve_with(plan, scenario, run)?;
     let mut tracker = Tracker::new(plan, scenario)?;
     let ov = overrides(plan, scenario, resolved.v0, resolved.barrier_distance)?;
-    run(&ov, full_run_settings(scenario), &mut |t, row| {
+    run(plan, &ov, full_run_settings(scenario), &mut |t, row| {
         tracker.observe(t, row);
         rows(t, row)
     })?;

@@ -47,12 +47,22 @@ pub trait Unit {
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error>;
     /// `fmi2Terminate`.
     fn terminate(&mut self) -> Result<(), Error>;
+    /// `fmi2GetFMUstate` into the unit's one saved state; `Ok(false)` if the unit cannot (the
+    /// default). Once a state is saved, the unit's steps may be undone
+    /// (`noSetFMUStatePriorToCurrentPoint = false`).
+    fn save_state(&mut self) -> Result<bool, Error> {
+        Ok(false)
+    }
+    /// `fmi2SetFMUstate` of the state [`Unit::save_state`] saved.
+    fn restore_state(&mut self) -> Result<(), Error> {
+        Err(Error::new("this unit keeps no FMU state"))
+    }
 }
 
 /// The [`Unit`] methods that a wrapper passes on one to one, written once: each expands to
 /// `$via!(self, Call, method(arguments))`, where `Call` is the method's
-/// [`crate::isolate::Call`] variant name (a trace records it). `setup_experiment` and
-/// `do_step` are left to each impl.
+/// [`crate::isolate::Call`] variant name (a trace records it). `setup_experiment`,
+/// `do_step` and the FMU-state calls are left to each impl.
 macro_rules! unit_calls {
     ($via:ident) => {
         fn enter_initialization_mode(&mut self) -> Result<(), $crate::Error> {
@@ -112,6 +122,12 @@ impl Unit for Instance<'_> {
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
         Instance::do_step(self, t, h)
+    }
+    fn save_state(&mut self) -> Result<bool, Error> {
+        Instance::save_state(self)
+    }
+    fn restore_state(&mut self) -> Result<(), Error> {
+        Instance::restore_state(self)
     }
     unit_calls!(instance_call);
 }

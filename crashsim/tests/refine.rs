@@ -1,6 +1,8 @@
 //! The refined communication step of the criteria run (`cosim::run_refined`): up to the time it
 //! starts, the run is the plain run bit for bit; after it, the communication points are the
-//! finer grid; a start that is not a communication point is refused.
+//! finer grid; a start that is not a communication point is refused. The refined run made from
+//! the FMU states saved in the plain run is the refined run; the search plan (without the
+//! occupant) gives the vehicle's outputs of the whole system.
 //! Uses the packaged `dist/crash.ssp` (run `./build.sh first`).
 
 use crashsim::cosim::{self, Override, Plan, Refine, Settings};
@@ -70,4 +72,108 @@ fn refined_run_is_the_plain_run_up_to_the_refinement() {
     )
     .unwrap_err();
     assert!(e.0.contains("must be a communication point"), "{e}");
+}
+
+/// The full run that saves the FMUs' states at the refinement and makes the refined run from
+/// them (`cosim::run_units_then_refined`) gives the plain run and the refined run bit for bit.
+#[test]
+fn refined_run_from_saved_states_is_the_refined_run() {
+    let plan = plan();
+    let ov = vec![
+        Override::new("vehicle", "v0", Value::Real(16.0)),
+        Override::new("vehicle", "barrier_distance", Value::Real(0.2)),
+        Override::new("controller", "case", Value::Integer(2)),
+    ];
+    let settings = Settings {
+        start: 0.0,
+        stop: 0.2,
+        step: 1e-3,
+        input_derivatives: true,
+    };
+    let refine = Refine {
+        from: 0.05,
+        step: 1e-4,
+    };
+    let rows = |f: &mut dyn FnMut(&mut cosim::Sink)| {
+        let mut v: Vec<(f64, Vec<f64>)> = Vec::new();
+        f(&mut |t, r| {
+            v.push((t, r.to_vec()));
+            Ok(())
+        });
+        v
+    };
+    let plain = rows(&mut |s| cosim::run(&plan, &ov, settings, s).unwrap());
+    let refined = rows(&mut |s| cosim::run_refined(&plan, &ov, settings, refine, s).unwrap());
+    let (mut main, mut fine) = (Vec::new(), Vec::new());
+    let saved = cosim::run_units_then_refined(
+        &plan,
+        &ov,
+        settings,
+        refine,
+        &mut |t, r| {
+            main.push((t, r.to_vec()));
+            Ok(())
+        },
+        &mut |t, r| {
+            fine.push((t, r.to_vec()));
+            Ok(())
+        },
+        &mut |i| {
+            Ok(Box::new(crashsim::fmu::Instance::new(
+                &plan.fmus[i],
+                &plan.names[i],
+                false,
+            )?))
+        },
+    )
+    .unwrap();
+    assert!(saved, "the study's FMUs can save their states");
+    assert_eq!(main, plain);
+    assert_eq!(fine.len(), refined.len() - 50);
+    assert_eq!(fine[..], refined[50..]);
+}
+
+/// The initial-speed search runs the vehicle and the controller only (the occupant feeds
+/// nothing back): their outputs are those of the whole system's run, bit for bit.
+#[test]
+fn the_search_plan_leaves_the_occupant_out_and_changes_no_vehicle_output() {
+    let plan = plan();
+    let search = crashsim::study::search_plan(&plan).unwrap();
+    assert_eq!(search.names, ["controller", "vehicle"]);
+    let ov = vec![
+        Override::new("vehicle", "v0", Value::Real(20.0)),
+        Override::new("vehicle", "barrier_distance", Value::Real(1e6)),
+        Override::new("controller", "case", Value::Integer(5)),
+    ];
+    let settings = Settings {
+        start: 0.0,
+        stop: 0.3,
+        step: 1e-3,
+        input_derivatives: true,
+    };
+    let cols = search.columns();
+    let at: Vec<usize> = cols
+        .iter()
+        .map(|c| plan.columns().iter().position(|d| d == c).unwrap())
+        .collect();
+    let mut whole: Vec<Vec<f64>> = Vec::new();
+    cosim::run(&plan, &ov, settings, &mut |_, r| {
+        whole.push(at.iter().map(|&k| r[k]).collect());
+        Ok(())
+    })
+    .unwrap();
+    let mut part: Vec<Vec<f64>> = Vec::new();
+    cosim::run(&search, &ov, settings, &mut |_, r| {
+        part.push(r.to_vec());
+        Ok(())
+    })
+    .unwrap();
+    assert_eq!(part, whole);
+    // A plan that leaves out a component another one needs is refused.
+    let vehicle = plan.component("vehicle").unwrap();
+    let e = plan.restricted(&[vehicle]).err().expect("refused").0;
+    assert!(
+        e.contains("component vehicle is fed by component controller"),
+        "{e}"
+    );
 }
