@@ -56,7 +56,14 @@ pub fn hic(t: &[f64], a_g: &[f64], max_window: f64) -> Result<Hic, Error> {
             if d > lim {
                 break;
             }
-            let h = hic_of(p.cum[j] - p.cum[i], d);
+            let integral = p.cum[j] - p.cum[i];
+            // m²·√m is within a few ulps of m^2.5: a window that cannot beat the best so
+            // far by that margin skips the costlier powf (the same maximum, the same window).
+            let m = integral / d;
+            if integral > 0.0 && d * (m * m * m.sqrt()) * (1.0 + 1e-12) < best.value {
+                continue;
+            }
+            let h = hic_of(integral, d);
             if h > best.value {
                 best = Hic {
                     value: h,

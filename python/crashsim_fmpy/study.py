@@ -97,51 +97,69 @@ def overrides(system: System, scenario: dict, v0: float, barrier: float) -> list
     return ov
 
 
+#: crashsim::study::SPEED_TOLERANCE and BRACKET_WIDTH (m/s).
+SPEED_TOLERANCE = 2e-3
+BRACKET_WIDTH = 1e-5
+
+
 def search_initial_speed(scenario: dict, precrash) -> dict:
     """crashsim::study::search_initial_speed: ``precrash(v0)`` gives the speed and the rail-tip
-    travel at the end of the pre-crash phase; the initial speed whose end speed is the impact
-    speed, and the barrier distance then."""
+    travel at the end of the pre-crash phase; the initial speed whose end speed is within
+    SPEED_TOLERANCE of the impact speed, and the barrier distance then. (The vehicle FMU's v0
+    maximum, which the Rust search also respects, is left to the FMU here.)"""
     target = scenario["impact_speed"]
     if scenario["precrash_time"] == 0.0:
         return {"v0": target, "barrier_distance": 0.0, "impact_speed": target, "iterations": 0}
+    runs = 0
 
     def f(v0):
+        nonlocal runs
+        runs += 1
         v, tip = precrash(v0)
-        return v - target, tip
+        return (v0, v - target, tip)
 
-    a = target
-    fa, tip_a = f(a)
-    if abs(fa) < 1e-7:
-        return {"v0": a, "barrier_distance": tip_a, "impact_speed": target + fa, "iterations": 1}
-    b = target + 1.5 * 9.81 * scenario["precrash_time"]
-    fb, tip_b = f(b)
-    if not (fa <= 0.0 and fb >= 0.0):
-        raise RuntimeError(
-            f"scenario {scenario['id']}: no initial speed in [{a}, {b}] m/s gives {target} m/s "
-            f"after {scenario['precrash_time']} s (speeds {fa + target} and {fb + target})"
+    def done(p):
+        return {"v0": p[0], "barrier_distance": p[2], "impact_speed": target + p[1], "iterations": runs}
+
+    first = f(target)
+    if abs(first[1]) <= SPEED_TOLERANCE:
+        return done(first)
+    top = target + 1.5 * 9.81 * scenario["precrash_time"]
+
+    def no_root(p):
+        return RuntimeError(
+            f"scenario {scenario['id']}: no initial speed in [{target}, {p[0]}] m/s gives {target} m/s "
+            f"after {scenario['precrash_time']} s (speeds {first[1] + target} and {p[1] + target})"
         )
-    side = 0
-    for it in range(2, 200):
-        if abs(b - a) < 1e-6:
-            v0, fv, tip = (a, fa, tip_a) if abs(fa) <= abs(fb) else (b, fb, tip_b)
-            return {"v0": v0, "barrier_distance": tip, "impact_speed": target + fv, "iterations": it}
-        c = (a * fb - b * fa) / (fb - fa)
-        if not (a < c < b):
-            c = 0.5 * (a + b)
-        fc, tip_c = f(c)
-        if abs(fc) < 1e-7:
-            return {"v0": c, "barrier_distance": tip_c, "impact_speed": target + fc, "iterations": it}
-        if (fc < 0.0) == (fa < 0.0):
-            a, fa, tip_a = c, fc, tip_c
-            if side == -1:
-                fb /= 2.0
-            side = -1
+
+    if first[1] > 0.0:
+        raise no_root(first)
+    lo, hi = first, None
+    prev, cur = first, f(min(target - first[1], top))
+    while True:
+        if abs(cur[1]) <= SPEED_TOLERANCE:
+            return done(cur)
+        if cur[1] < 0.0:
+            lo = cur
         else:
-            b, fb, tip_b = c, fc, tip_c
-            if side == 1:
-                fa /= 2.0
-            side = 1
-    raise RuntimeError(f"scenario {scenario['id']}: the initial-speed search did not converge")
+            hi = cur
+        if hi is None:
+            if cur[0] >= top:
+                raise no_root(cur)
+            slope = (cur[1] - prev[1]) / (cur[0] - prev[0])
+            c = cur[0] - cur[1] / slope if slope > 0.0 else float("nan")
+            if not (slope > 0.0 and math.isfinite(c)):
+                c = cur[0] - cur[1]
+            prev, cur = cur, f(min(c, top))
+            continue
+        if hi[0] - lo[0] < BRACKET_WIDTH:
+            return done(lo if abs(lo[1]) <= abs(hi[1]) else hi)
+        if runs >= 100:
+            raise RuntimeError(f"scenario {scenario['id']}: the initial-speed search did not converge")
+        c = cur[0] - cur[1] * (cur[0] - prev[0]) / (cur[1] - prev[1])
+        if not (lo[0] < c < hi[0]) or abs(cur[1]) > 0.5 * abs(prev[1]):
+            c = 0.5 * (lo[0] + hi[0])
+        prev, cur = cur, f(c)
 
 
 def run_scenario(system: System, scenario: dict, out_dir: Path) -> dict:
