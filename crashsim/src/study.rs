@@ -837,71 +837,6 @@ fn itoa_i32(e: i32, buf: &mut [u8; 12]) -> &str {
     std::str::from_utf8(&buf[k..]).expect("ASCII digits")
 }
 
-#[cfg(test)]
-mod number_tests {
-    use super::Number;
-
-    #[test]
-    fn numbers_are_written_as_debug_writes_them() {
-        let mut num = Number::new();
-        let mut check = |x: f64| {
-            let want = format!("{x:?}");
-            assert_eq!(num.debug(x), want, "bits {:#x}", x.to_bits());
-        };
-        for x in [
-            0.0,
-            -0.0,
-            1.0,
-            -1.0,
-            0.1,
-            1e-4,
-            9.999999999999999e-5,
-            1e-5,
-            1.5e-7,
-            1e16,
-            9999999999999998.0,
-            1e15,
-            123456.789,
-            5e-324,
-            f64::MAX,
-            f64::MIN_POSITIVE,
-            f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            15.277777777777777,
-            1.9000000000000001,
-            -2.5e-300,
-            100.0,
-            0.30000000000000004,
-            96385028347924.625,
-            0.5,
-            0.125,
-            1e22,
-            2e-3,
-        ] {
-            check(x);
-        }
-        // Random bit patterns, and random values of the ranges a run writes.
-        let mut s = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            s
-        };
-        for _ in 0..300_000 {
-            check(f64::from_bits(next()));
-            let m = (next() >> 11) as f64 / (1u64 << 53) as f64;
-            let e = (next() % 40) as i32 - 20;
-            check(m * 10f64.powi(e));
-            check(-m);
-            // Short binary fractions and large integers, where ties live.
-            let k = (next() % 60) as i32 - 10;
-            check((next() >> (next() % 64)) as f64 * 2f64.powi(-k));
-        }
-    }
-}
-
 /// Writes the rows of a run as CSV: a header `time,<columns>`, then every value with the
 /// shortest text that reads back to the same `f64`.
 struct CsvWriter {
@@ -1081,4 +1016,69 @@ pub fn resolved_ssv(o: &Outcome) -> String {
         v0 = o.resolved.v0,
         bd = o.resolved.barrier_distance
     )
+}
+
+#[cfg(test)]
+mod number_tests {
+    use super::Number;
+
+    #[test]
+    fn numbers_are_written_as_debug_writes_them() {
+        let mut num = Number::new();
+        let mut check = |x: f64| {
+            let want = format!("{x:?}");
+            assert_eq!(num.debug(x), want, "bits {:#x}", x.to_bits());
+        };
+        for x in [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.1,
+            1e-4,
+            9.999999999999999e-5,
+            1e-5,
+            1.5e-7,
+            1e16,
+            9999999999999998.0,
+            1e15,
+            123456.789,
+            5e-324,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            15.277777777777777,
+            1.9000000000000001,
+            -2.5e-300,
+            100.0,
+            0.30000000000000004,
+            f64::from_bits(0x42d5_ea58_d816_0528), // 96385028347924.625
+            0.5,
+            0.125,
+            1e22,
+            2e-3,
+        ] {
+            check(x);
+        }
+        // Random bit patterns, and random values of the ranges a run writes.
+        let mut s = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            s
+        };
+        for _ in 0..300_000 {
+            check(f64::from_bits(next()));
+            let m = (next() >> 11) as f64 / (1u64 << 53) as f64;
+            let e = (next() % 40) as i32 - 20;
+            check(m * 10f64.powi(e));
+            check(-m);
+            // Short binary fractions and large integers, where ties live.
+            let k = (next() % 60) as i32 - 10;
+            check((next() >> (next() % 64)) as f64 * 2f64.powi(-k));
+        }
+    }
 }
