@@ -1,11 +1,14 @@
-//! Each scenario of a study in a child process of its own, so that an FMU that crashes (a
-//! SIGSEGV in a third-party binary) fails its scenario only.
+//! The scenarios of a study in child processes, so that an FMU that crashes (a SIGSEGV in a
+//! third-party binary) fails its scenario only.
 //!
 //! The study ([`crate::batch`]) re-executes the `crashsim` binary with the hidden command
-//! [`CHILD_COMMAND`] and a job file ([`Job`]: the system, the scenario, where to write). The
-//! child loads the system, runs the scenario with [`crate::study::run_scenario_through`] (the
-//! same code, the same FMI calls in the same order as in-process: the results are
-//! bit-identical) and writes a report: the outcome, every `f64` as its bits, or the error.
+//! [`CHILD_COMMAND`], one worker per job slot, and hands each worker job files ([`Job`]: the
+//! system, the scenario, where to write) one at a time, a path a line on its standard input.
+//! The worker loads the system once, runs each scenario with
+//! [`crate::study::run_scenario_through`] (the same code, the same FMI calls in the same order
+//! as in-process: the results are bit-identical) and writes a report per job: the outcome,
+//! every `f64` as its bits, or the error. A worker that dies fails the scenario it was running;
+//! a new worker takes the next ones.
 //!
 //! Before each FMI call, the child records the component, the call and the simulation time in
 //! a small file it maps shared ([`trace`]); the parent reads it when a child dies by a signal
@@ -28,7 +31,8 @@ use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 
-/// The hidden command that runs one job in a child process: `crashsim __run-scenario JOB.json`.
+/// The hidden command of a worker: `crashsim __run-scenario`, job file paths on its standard
+/// input.
 pub const CHILD_COMMAND: &str = "__run-scenario";
 
 /// What a child runs.
@@ -231,15 +235,15 @@ pub mod trace {
             .map_err(|e| Error::new(format!("{}: {e}", path.display())))
     }
 
-    /// Maps the record file into this process (the child), for the rest of its life.
+    /// Maps the record file into this process (the child), until the next job's record.
     pub fn open(path: &Path) -> Result<(), Error> {
         let f = std::fs::OpenOptions::new()
             .read(true)
             .write(true)
             .open(path)
             .map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
-        // SAFETY: a shared mapping of LEN bytes of a file of that size; it is never unmapped
-        // and only accessed through atomics.
+        // SAFETY: a shared mapping of LEN bytes of a file of that size, only accessed through
+        // atomics; unmapped when the next job's record replaces it (a job runs at a time).
         let p = unsafe {
             libc::mmap(
                 std::ptr::null_mut(),
@@ -257,7 +261,12 @@ pub mod trace {
                 std::io::Error::last_os_error()
             )));
         }
-        WORDS.store(p as *mut AtomicU64, Ordering::Relaxed);
+        let before = WORDS.swap(p as *mut AtomicU64, Ordering::Relaxed);
+        if !before.is_null() {
+            // The record of the worker's previous job: nothing refers to it any more.
+            // SAFETY: a mapping of LEN bytes made here.
+            unsafe { libc::munmap(before as *mut libc::c_void, LEN) };
+        }
         let w = words().expect("just mapped");
         w[0].store(MAGIC, Ordering::Relaxed);
         w[1].store(NO_COMPONENT, Ordering::Relaxed);
@@ -414,21 +423,24 @@ fn read_job(path: &Path) -> Result<Job, Error> {
     serde_json::from_str(&text).map_err(|e| Error::new(format!("{}: {e}", path.display())))
 }
 
-/// Runs the job in this process: loads the system (as the parent did) and the scenario.
-fn run_job(job: &Job) -> Result<Outcome, Error> {
-    trace::open(&job.trace)?;
+/// Loads the system of a job (as the parent did).
+fn load_plan(job: &Job) -> Result<Plan, Error> {
     let mut system = System::read(&job.ssp)?;
     if let Some(c) = &job.controller {
         system.replace_fmu("controller", c)?;
     }
-    let plan = Plan::new(&system)?;
+    Plan::new(&system)
+}
+
+/// Runs the job in this process with `plan` (its system, loaded once per worker).
+fn run_job(job: &Job, plan: &Plan) -> Result<Outcome, Error> {
     // The scenario runs on a thread of its own while the FMUs stay loaded, as in-process
     // studies run: the FMUs' thread-local memory is released when the thread ends, while
     // their libraries are still loaded.
     let run = std::thread::scope(|s| {
         s.spawn(|| {
             study::run_scenario_through(
-                &plan,
+                plan,
                 &job.scenario,
                 Some(&job.csv),
                 job.step,
@@ -454,46 +466,69 @@ fn in_scenario(id: &str, err: &str) -> String {
     }
 }
 
-/// The child's `main`: runs the job in `job_path` and writes its report. Returns the exit
-/// status (0 once a report is written, whether the scenario succeeded or failed).
-pub fn child_main(job_path: &Path) -> i32 {
+/// Writes the report of a job (atomically: the parent takes a report file as finished).
+fn write_report(job: &Job, report: &Report) -> Result<(), String> {
+    let text = serde_json::to_string(report).expect("a report serializes");
+    let tmp = job.report.with_extension("tmp");
+    std::fs::write(&tmp, text)
+        .and_then(|_| std::fs::rename(&tmp, &job.report))
+        .map_err(|e| format!("{}: {e}", job.report.display()))
+}
+
+/// The worker's `main`: `crashsim __run-scenario` reads job files from its standard input,
+/// one path a line, and runs each, writing its report, until its input ends. The system is
+/// loaded once, with the first job (every job of a study has the same). Returns the exit
+/// status (0 once the input has ended).
+pub fn child_main() -> i32 {
     crate::logging::init();
-    let job = match read_job(job_path) {
-        Ok(j) => j,
-        Err(e) => {
+    let mut plan: Option<Plan> = None;
+    let mut prepared = false;
+    for line in std::io::stdin().lines() {
+        let Ok(line) = line else { break };
+        if line.is_empty() {
+            continue;
+        }
+        let job = match read_job(Path::new(&line)) {
+            Ok(j) => j,
+            Err(e) => {
+                eprintln!("crashsim {CHILD_COMMAND}: {e}");
+                return 2;
+            }
+        };
+        if !prepared {
+            if let Err(e) = prepare_child(job.parent_pid) {
+                eprintln!("crashsim {CHILD_COMMAND}: {e}");
+                return 2;
+            }
+            prepared = true;
+        }
+        let outcome = trace::open(&job.trace).and_then(|()| {
+            if plan.is_none() {
+                plan = Some(load_plan(&job)?);
+            }
+            run_job(&job, plan.as_ref().expect("just loaded"))
+        });
+        let report = match outcome {
+            Ok(o) => Report::Done(WireOutcome::of(&o)),
+            Err(e) => Report::Failed(in_scenario(&job.scenario.id, &e.0)),
+        };
+        if let Err(e) = write_report(&job, &report) {
             eprintln!("crashsim {CHILD_COMMAND}: {e}");
             return 2;
         }
-    };
-    if let Err(e) = prepare_child(job.parent_pid) {
-        eprintln!("crashsim {CHILD_COMMAND}: {e}");
-        return 2;
     }
-    let report = match run_job(&job) {
-        Ok(o) => Report::Done(WireOutcome::of(&o)),
-        Err(e) => Report::Failed(in_scenario(&job.scenario.id, &e.0)),
-    };
-    let text = serde_json::to_string(&report).expect("a report serializes");
-    let tmp = job.report.with_extension("tmp");
-    match std::fs::write(&tmp, text).and_then(|_| std::fs::rename(&tmp, &job.report)) {
-        Ok(()) => 0,
-        Err(e) => {
-            eprintln!("crashsim {CHILD_COMMAND}: {}: {e}", job.report.display());
-            2
-        }
-    }
+    0
 }
 
-/// If this process was started as a scenario's child (`crashsim __run-scenario JOB.json`),
-/// runs it and returns the exit status; else `None`. Called first in `main`, before the
-/// command line is parsed.
+/// If this process was started as a study's worker (`crashsim __run-scenario`), runs it and
+/// returns the exit status; else `None`. Called first in `main`, before the command line is
+/// parsed.
 pub fn child_main_if_asked() -> Option<i32> {
     let mut args = std::env::args_os().skip(1);
     if args.next().as_deref() != Some(std::ffi::OsStr::new(CHILD_COMMAND)) {
         return None;
     }
-    let job = args.next()?;
-    Some(child_main(Path::new(&job)))
+    Some(child_main())
 }
 
 /// What to run the scenarios of a study with.
@@ -511,23 +546,29 @@ pub struct Spec<'a> {
     pub work: &'a Path,
 }
 
-/// A scenario's process, running.
+/// A job a worker runs.
 struct Running {
     index: usize,
-    child: Child,
     job: Job,
     started: std::time::Instant,
 }
 
-/// The running children; whichever way [`run_all`] returns, the ones still running are killed
-/// and reaped.
-struct Pool(Vec<Running>);
+/// A worker process (`crashsim __run-scenario`) and the job it runs, if any.
+struct Worker {
+    child: Child,
+    stdin: Option<std::process::ChildStdin>,
+    job: Option<Running>,
+}
+
+/// The workers; whichever way [`run_all`] returns, the ones still running are killed and
+/// reaped.
+struct Pool(Vec<Worker>);
 
 impl Drop for Pool {
     fn drop(&mut self) {
-        for r in &mut self.0 {
-            let _ = r.child.kill();
-            let _ = r.child.wait();
+        for w in &mut self.0 {
+            let _ = w.child.kill();
+            let _ = w.child.wait();
         }
     }
 }
@@ -549,10 +590,12 @@ impl From<Error> for Stop {
     }
 }
 
-/// Runs every scenario in a child process, `spec.jobs` at a time, and returns each one's
-/// outcome or error (in the order of `list`). `signal()` is polled: once it gives a signal,
-/// the children are killed and the study stops. `done(i, result, seconds)` is told of each
-/// scenario as it finishes.
+/// Runs every scenario in a worker process, `spec.jobs` workers at a time, and returns each
+/// one's outcome or error (in the order of `list`). A worker runs one scenario after the other
+/// (it loads the system once); one that dies fails the scenario it was running, and a new
+/// worker takes the next ones. `signal()` is polled: once it gives a signal, the workers are
+/// killed and the study stops. `done(i, result, seconds)` is told of each scenario as it
+/// finishes.
 pub fn run_all(
     spec: &Spec,
     list: &[Scenario],
@@ -568,59 +611,137 @@ pub fn run_all(
     std::fs::create_dir_all(&tmp).map_err(|e| Error::new(format!("{}: {e}", tmp.display())))?;
     let mut results: Vec<Option<ScenarioResult>> = (0..list.len()).map(|_| None).collect();
     let mut pool = Pool(Vec::new());
-    let running = &mut pool.0;
     let mut next = 0;
     let jobs = spec.jobs.max(1);
     loop {
         if let Some(sig) = signal() {
-            // The pool kills the children.
+            // The pool kills the workers.
             return Err(Stop::Signal(sig));
         }
-        while running.len() < jobs && next < list.len() {
-            running.push(spawn(spec, &exe, &tmp, next, &list[next])?);
+        while next < list.len() {
+            let k = match pool.0.iter().position(|w| w.job.is_none()) {
+                Some(k) => k,
+                None if pool.0.len() < jobs => {
+                    pool.0.push(spawn(&exe, &tmp, &list[next])?);
+                    pool.0.len() - 1
+                }
+                None => break,
+            };
+            if let Err(e) = assign(spec, &mut pool.0[k], next, &list[next]) {
+                // The worker is gone (its input is closed): a new one takes the job.
+                let mut w = pool.0.swap_remove(k);
+                let _ = w.child.kill();
+                let _ = w.child.wait();
+                let mut fresh = spawn(&exe, &tmp, &list[next])?;
+                assign(spec, &mut fresh, next, &list[next]).map_err(|_| e)?;
+                pool.0.push(fresh);
+            }
             next += 1;
         }
-        if running.is_empty() {
+        if next >= list.len() && pool.0.iter().all(|w| w.job.is_none()) {
             break;
         }
         let mut finished = false;
         let mut k = 0;
-        while k < running.len() {
-            let status = running[k]
-                .child
-                .try_wait()
-                .map_err(|e| Error::new(format!("waiting for a scenario's process: {e}")))?;
-            let Some(status) = status else {
+        while k < pool.0.len() {
+            let w = &mut pool.0[k];
+            let Some(r) = &w.job else {
                 k += 1;
                 continue;
             };
-            let r = running.swap_remove(k);
-            let result = collect(spec, &r, status);
-            if result.is_err() {
-                // A failed scenario has no results: its partial CSV goes.
-                let _ = std::fs::remove_file(&r.job.csv);
-            }
-            done(r.index, &result, r.started.elapsed().as_secs_f64());
-            results[r.index] = Some(result);
+            let result = if r.job.report.exists() {
+                read_report(w.job.as_ref().expect("a job"))
+            } else {
+                let status = w
+                    .child
+                    .try_wait()
+                    .map_err(|e| Error::new(format!("waiting for a scenario's process: {e}")))?;
+                let Some(status) = status else {
+                    k += 1;
+                    continue;
+                };
+                // The worker is dead: its scenario fails with what its death says (unless
+                // its report made it out), and the worker goes.
+                let r = w.job.as_ref().expect("a job");
+                let result = if r.job.report.exists() {
+                    read_report(r)
+                } else {
+                    collect(spec, r, status)
+                };
+                let mut gone = pool.0.swap_remove(k);
+                let r = gone.job.take().expect("a job");
+                finish(r, result, &mut results, done);
+                finished = true;
+                continue;
+            };
+            let r = w.job.take().expect("a job");
+            finish(r, result, &mut results, done);
             finished = true;
+            k += 1;
         }
         if !finished {
-            std::thread::sleep(std::time::Duration::from_millis(10));
+            std::thread::sleep(std::time::Duration::from_millis(2));
         }
     }
+    // The workers' input ends: they exit.
+    for w in &mut pool.0 {
+        drop(w.stdin.take());
+        let _ = w.child.wait();
+    }
+    pool.0.clear();
     Ok(results
         .into_iter()
         .map(|r| r.expect("every scenario ran"))
         .collect())
 }
 
-fn spawn(
-    spec: &Spec,
-    exe: &Path,
-    tmp: &Path,
-    i: usize,
-    scenario: &Scenario,
-) -> Result<Running, Error> {
+/// Records the result of a finished job.
+fn finish(
+    r: Running,
+    result: ScenarioResult,
+    results: &mut [Option<ScenarioResult>],
+    done: &mut dyn FnMut(usize, &ScenarioResult, f64),
+) {
+    if result.is_err() {
+        // A failed scenario has no results: its partial CSV goes.
+        let _ = std::fs::remove_file(&r.job.csv);
+    }
+    done(r.index, &result, r.started.elapsed().as_secs_f64());
+    results[r.index] = Some(result);
+}
+
+/// Starts a worker.
+fn spawn(exe: &Path, tmp: &Path, scenario: &Scenario) -> Result<Worker, Error> {
+    // The child's stdout goes to our stderr: our stdout is the summary.
+    let stdout = std::io::stderr()
+        .as_fd()
+        .try_clone_to_owned()
+        .map(Stdio::from)
+        .unwrap_or_else(|_| Stdio::null());
+    let mut child = Command::new(exe)
+        .arg(CHILD_COMMAND)
+        .env("TMPDIR", tmp)
+        .stdin(Stdio::piped())
+        .stdout(stdout)
+        .process_group(0)
+        .spawn()
+        .map_err(|e| {
+            Error::new(format!(
+                "scenario {}: cannot start its process ({}): {e}",
+                scenario.id,
+                exe.display()
+            ))
+        })?;
+    Ok(Worker {
+        stdin: child.stdin.take(),
+        child,
+        job: None,
+    })
+}
+
+/// Writes the job of scenario `i` and hands it to the idle worker `w`.
+fn assign(spec: &Spec, w: &mut Worker, i: usize, scenario: &Scenario) -> Result<(), Error> {
+    use std::io::Write as _;
     let job = Job {
         parent_pid: std::process::id(),
         ssp: spec.ssp.to_path_buf(),
@@ -636,33 +757,24 @@ fn spawn(
     std::fs::write(&job_path, text)
         .map_err(|e| Error::new(format!("{}: {e}", job_path.display())))?;
     trace::create(&job.trace)?;
-    // The child's stdout goes to our stderr: our stdout is the summary.
-    let stdout = std::io::stderr()
-        .as_fd()
-        .try_clone_to_owned()
-        .map(Stdio::from)
-        .unwrap_or_else(|_| Stdio::null());
-    let child = Command::new(exe)
-        .arg(CHILD_COMMAND)
-        .arg(&job_path)
-        .env("TMPDIR", tmp)
-        .stdin(Stdio::null())
-        .stdout(stdout)
-        .process_group(0)
-        .spawn()
+    let line = format!("{}\n", job_path.display());
+    w.stdin
+        .as_mut()
+        .ok_or_else(|| Error::new("the worker's input is closed"))?
+        .write_all(line.as_bytes())
+        .and_then(|()| w.stdin.as_mut().expect("open").flush())
         .map_err(|e| {
             Error::new(format!(
-                "scenario {}: cannot start its process ({}): {e}",
-                scenario.id,
-                exe.display()
+                "scenario {}: cannot hand it to its process: {e}",
+                scenario.id
             ))
         })?;
-    Ok(Running {
+    w.job = Some(Running {
         index: i,
-        child,
         job,
         started: std::time::Instant::now(),
-    })
+    });
+    Ok(())
 }
 
 /// A signal's name and what it usually means.
@@ -684,31 +796,30 @@ fn signal_name(sig: i32) -> String {
     }
 }
 
-/// The outcome of a finished child: its report, or what its death says.
+/// The outcome in the report of a finished job.
+fn read_report(r: &Running) -> ScenarioResult {
+    let id = &r.job.scenario.id;
+    match std::fs::read_to_string(&r.job.report)
+        .map_err(|e| e.to_string())
+        .and_then(|t| serde_json::from_str::<Report>(&t).map_err(|e| e.to_string()))
+    {
+        Ok(Report::Done(w)) => w
+            .outcome()
+            .map_err(|e| in_scenario(id, &format!("bad report: {e}"))),
+        Ok(Report::Failed(e)) => Err(e),
+        Err(e) => Err(in_scenario(
+            id,
+            &format!(
+                "its process wrote no readable report ({}: {e})",
+                r.job.report.display()
+            ),
+        )),
+    }
+}
+
+/// The outcome of the job of a worker that died without its report: what its death says.
 fn collect(spec: &Spec, r: &Running, status: std::process::ExitStatus) -> ScenarioResult {
     let id = &r.job.scenario.id;
-    if status.success() {
-        match std::fs::read_to_string(&r.job.report)
-            .map_err(|e| e.to_string())
-            .and_then(|t| serde_json::from_str::<Report>(&t).map_err(|e| e.to_string()))
-        {
-            Ok(Report::Done(w)) => {
-                return w
-                    .outcome()
-                    .map_err(|e| in_scenario(id, &format!("bad report: {e}")))
-            }
-            Ok(Report::Failed(e)) => return Err(e),
-            Err(e) => {
-                return Err(in_scenario(
-                    id,
-                    &format!(
-                        "its process exited without a readable report ({}: {e})",
-                        r.job.report.display()
-                    ),
-                ))
-            }
-        }
-    }
     let how = match (status.signal(), status.code()) {
         (Some(sig), _) => signal_name(sig),
         (None, Some(c)) => format!("exit status {c} without a report"),

@@ -734,6 +734,12 @@ impl Number {
             let _ = write!(self.out, "{x:?}");
             return &self.out;
         }
+        let ax = x.abs();
+        if (1e-4..1e16).contains(&ax) {
+            // Here ryu writes what {:?} writes (`0.0001`, `12.5`, `1.0`, `-3.25`).
+            self.out.push_str(self.ryu.format_finite(x));
+            return &self.out;
+        }
         if x.is_sign_negative() {
             self.out.push('-');
         }
@@ -766,7 +772,6 @@ impl Number {
         while let [rest @ .., b'0'] = digits {
             digits = rest;
         }
-        let ax = x.abs();
         let push = |out: &mut String, d: &[u8]| out.extend(d.iter().map(|&b| b as char));
         if (1e-4..1e16).contains(&ax) {
             if e <= 0 {

@@ -62,6 +62,36 @@ fn a_controller_that_dereferences_null_fails_only_its_scenario() {
     p.assert_clean(&["pi", "results"]);
 }
 
+/// One worker per job slot runs the scenarios one after the other: when it dies in the first
+/// scenario, a new worker runs the others, and they are complete.
+#[test]
+fn after_a_crash_a_new_worker_runs_the_next_scenarios() {
+    let p = Place::new();
+    let list: Vec<_> = [3, 1, 2]
+        .iter()
+        .map(|&c| short(&p.scen(), &format!("c{c}"), c))
+        .collect();
+    let segv = dist("fixtures/pi_controller_segv.fmu");
+    let o = run(p.study(
+        "results",
+        &list,
+        1,
+        &["--controller", segv.to_str().unwrap()],
+    ));
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert_names(
+        &stderr(&o),
+        &["scenario c3", "component controller", "SIGSEGV"],
+    );
+    let s = summary(&p.path("results"));
+    assert!(s["c3"]["error"].as_str().is_some(), "c3 is marked failed");
+    for id in ["c1", "c2"] {
+        assert!(s[id].get("error").is_none(), "{id}: {}", s[id]);
+        assert_eq!(csv_rows(&p.path(&format!("results/{id}.csv"))), 51);
+    }
+    p.assert_clean(&["results"]);
+}
+
 #[test]
 fn an_fmu_error_fails_only_its_scenario_and_is_named() {
     let p = Place::new();
