@@ -543,11 +543,13 @@ impl CriteriaRecord {
     fn new(plan: &Plan, sc: &Scenario) -> CriteriaRecord {
         let mut names = vec![criteria::report::columns::TIME.to_string()];
         names.extend(plan.columns());
-        let columns: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
+        let step = CRITERIA_STEP.min(sc.communication_step);
+        let rows = (sc.after_impact / step).ceil() as usize + 2;
+        let columns: Vec<Vec<f64>> = (0..names.len()).map(|_| Vec::with_capacity(rows)).collect();
         CriteriaRecord {
             refine: cosim::Refine {
                 from: sc.precrash_time,
-                step: CRITERIA_STEP.min(sc.communication_step),
+                step,
             },
             t_impact: sc.precrash_time,
             table: criteria::csv::Table { names, columns },
