@@ -157,12 +157,14 @@ pub fn run_units_then_refined<'p>(
     system.initialize(grid.start)?;
     sink(grid.start, &system.curr)?;
     let mut saved = None;
+    // The plain grid's points, `start + k·h` (what `grid.time(k)` gives without a refinement).
+    let time = |k: u64| grid.start + k as f64 * grid.h;
     for k in 0..grid.steps {
         if k == ks {
-            saved = system.save(grid.time(k))?;
+            saved = system.save(time(k))?;
         }
-        system.step(grid.time(k), grid.step(k))?;
-        sink(grid.time(k + 1), &system.curr)?;
+        system.step(time(k), grid.h)?;
+        sink(time(k + 1), &system.curr)?;
     }
     let Some(row) = saved else {
         system.terminate()?;
