@@ -254,7 +254,8 @@ pub fn section_old_vs_new(
     let _ = writeln!(
         md,
         "`taskset -c 0 crashsim study --jobs 1` (validation and cases 1-5, CSVs, criteria runs, \
-         ISO-MME, one child process per scenario), commit {OLD} (built in \
+         ISO-MME; the old one a child process per scenario, the new one a worker process), \
+         commit {OLD} (built in \
          `target/bench-old/{OLD}`) against this tree, {runs} pairs, alternating which goes \
          first. Wall-clock and CPU time (user + system of the study and its children; the \
          machine is shared, so the CPU ratio is the steadier one). Target: new / old <= 0.1.\n"
