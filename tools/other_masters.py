@@ -9,8 +9,8 @@ For the validation run and case 5 it runs
 * FMPy's SSP master ``fmpy.ssp.simulation.simulate_ssp`` on ``dist/crash.ssp`` with the
   scenario's resolved parameter set ``<id>.ssv``, at communication steps 1e-3 and 1e-4 s,
 * FMPy's container FMU (``fmpy.container_fmu``) of the three FMUs, at 1e-3 and 1e-4 s,
-* ``dist/crash.fmu`` (the whole system as one FMU) through FMPy's ``simulate_fmu``, when it
-  exists,
+* ``dist/crash.fmu`` (the whole system as one FMU) through FMPy's ``simulate_fmu`` and, when
+  tests/test_crash_fmu.py has installed it, rust-fmi's ``fmi-sim``,
 
 and prints, per master, the peaks after the impact that the study's summary reports for the
 occupant (and the vehicle's crush and pitch), their relative difference to crashsim's, and the
@@ -218,6 +218,35 @@ def run_fmu(fmu: Path, results: Path, sid: str, step: float,
     return peaks(r["time"] - precrash, {n: r[n] for n in r.dtype.names}), dt
 
 
+#: rust-fmi's fmi-sim, as tests/test_crash_fmu.py installs it (`cargo install fmi-sim --locked
+#: --root target/tools`).
+FMI_SIM = ROOT / "target" / "tools" / "bin" / "fmi-sim"
+
+
+def run_fmi_sim(fmu: Path, results: Path, sid: str, step: float,
+                work: Path) -> tuple[dict[str, float], float]:
+    """``fmi-sim --model FMU co-simulation`` with ``<id>.ssv`` as ``--init-values``; (peaks,
+    seconds)."""
+    import csv
+
+    precrash, after = SCENARIOS[sid]
+    out = work / f"fmi-sim-{sid}.csv"
+    cmd = [str(FMI_SIM), "--model", str(fmu), "-o", str(out), "co-simulation"]
+    for name, value in read_ssv(results / f"{sid}.ssv").items():
+        cmd += ["--init-values", f"{name}={value}"]
+    cmd += ["--step", repr(step), "-f", repr(precrash + after), "-n", "0"]
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True, capture_output=True)
+    dt = time.perf_counter() - t0
+    with open(out, newline="") as f:
+        rows = list(csv.reader(f))
+    names = [n.strip('"') for n in rows[0]]
+    num = {"true": 1.0, "false": 0.0}
+    cols = {n: np.array([num.get(r[i], None) if r[i] in num else float(r[i]) for r in rows[1:]])
+            for i, n in enumerate(names)}
+    return peaks(cols["time"] - precrash, cols), dt
+
+
 def compare(results: Path, work: Path) -> list[dict]:
     """Every master on every scenario: rows of {master, step, scenario, peaks, rel, seconds}."""
     rows = []
@@ -237,7 +266,11 @@ def compare(results: Path, work: Path) -> list[dict]:
     crash_fmu = DIST / "crash.fmu"
     if crash_fmu.is_file():
         for sid in SCENARIOS:
-            add("crash.fmu in simulate_fmu", 1e-3, sid, *run_fmu(crash_fmu, results, sid, 1e-3))
+            add("crash.fmu in FMPy simulate_fmu", 1e-3, sid,
+                *run_fmu(crash_fmu, results, sid, 1e-3))
+            if FMI_SIM.is_file():
+                add("crash.fmu in fmi-sim", 1e-3, sid,
+                    *run_fmi_sim(crash_fmu, results, sid, 1e-3, work))
     return rows
 
 

@@ -30,6 +30,8 @@ pub struct Options<'a> {
     pub controller: Option<&'a Path>,
     pub out: &'a Path,
     pub step: Option<f64>,
+    /// Whether each scenario's criteria run is made (`--no-criteria` skips it).
+    pub criteria: study::Criteria,
     pub jobs: usize,
     /// Told the line of each scenario that ends (the CLI's progress).
     pub finished: &'a (dyn Fn(&str) + Sync),
@@ -169,6 +171,7 @@ pub fn run(
         ssp: opts.ssp,
         controller: opts.controller,
         step: opts.step,
+        criteria: opts.criteria,
         jobs: opts.jobs,
         names: &names,
         result: &result,

@@ -44,6 +44,8 @@ pub struct Job {
     pub controller: Option<PathBuf>,
     pub scenario: Scenario,
     pub step: Option<f64>,
+    /// Whether the criteria run is made.
+    pub criteria: study::Criteria,
     pub csv: PathBuf,
     /// Where the child writes its [`Report`].
     pub report: PathBuf,
@@ -439,11 +441,12 @@ fn run_job(job: &Job, plan: &Plan) -> Result<Outcome, Error> {
     // their libraries are still loaded.
     let run = std::thread::scope(|s| {
         s.spawn(|| {
-            study::run_scenario_through(
+            study::run_scenario_recorded(
                 plan,
                 &job.scenario,
                 Some(&job.csv),
                 job.step,
+                job.criteria,
                 &mut |p, i| {
                     // The record names components by their index in the whole system.
                     let index = plan.component(&p.names[i])?;
@@ -536,6 +539,8 @@ pub struct Spec<'a> {
     pub ssp: &'a Path,
     pub controller: Option<&'a Path>,
     pub step: Option<f64>,
+    /// Whether each scenario's criteria run is made.
+    pub criteria: study::Criteria,
     /// Children at a time.
     pub jobs: usize,
     /// Component names, in the plan's order (to name the one a crash was in).
@@ -748,6 +753,7 @@ fn assign(spec: &Spec, w: &mut Worker, i: usize, scenario: &Scenario) -> Result<
         controller: spec.controller.map(Path::to_path_buf),
         scenario: scenario.clone(),
         step: spec.step,
+        criteria: spec.criteria,
         csv: spec.result.join(format!("{}.csv", scenario.id)),
         report: spec.work.join(format!("{i}.report.json")),
         trace: spec.work.join(format!("{i}.calls")),

@@ -93,6 +93,11 @@ struct StudyArgs {
     /// study) or above the free space of OUT's file system.
     #[arg(long)]
     force: bool,
+    /// Skip the criteria run of each scenario (the 10 kHz record after the impact,
+    /// OUT/<id>_10khz.csv, OUT/isomme/ and the injury criteria of the summary): the 1 ms CSVs
+    /// and the peaks only, in about two thirds of the time.
+    #[arg(long)]
+    no_criteria: bool,
 }
 
 /// `--step`: a number in the range a scenario file's `communication_step` has.
@@ -308,6 +313,11 @@ fn study(args: &StudyArgs) -> Result<(), Error> {
         controller: args.system.controller.as_deref(),
         out: &args.out,
         step: args.step,
+        criteria: if args.no_criteria {
+            crashsim::study::Criteria::Skip
+        } else {
+            crashsim::study::Criteria::Run
+        },
         jobs: args.jobs.map_or_else(
             || std::thread::available_parallelism().map_or(1, |n| n.get()),
             |n| n as usize,

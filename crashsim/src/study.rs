@@ -481,6 +481,29 @@ pub fn run_scenario_through(
     step_override: Option<f64>,
     make: &mut MakeUnit,
 ) -> Result<Outcome, Error> {
+    run_scenario_recorded(plan, scenario, csv, step_override, Criteria::Run, make)
+}
+
+/// Whether a study with CSV files also makes the criteria run of each scenario.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Criteria {
+    /// The criteria run after the impact (`<id>_10khz.csv`, `isomme/<id>/`, the injury
+    /// criteria of the summary).
+    Run,
+    /// The 1 ms CSV and the peaks only (`crashsim study --no-criteria`).
+    Skip,
+}
+
+/// [`run_scenario_through`], the criteria run made or skipped as `criteria` says (it is made
+/// only with a CSV).
+pub fn run_scenario_recorded(
+    plan: &Plan,
+    scenario: &Scenario,
+    csv: Option<&Path>,
+    step_override: Option<f64>,
+    criteria: Criteria,
+    make: &mut MakeUnit,
+) -> Result<Outcome, Error> {
     let mut scenario = scenario.clone();
     if let Some(h) = step_override {
         scenario.communication_step = h;
@@ -493,6 +516,20 @@ pub fn run_scenario_through(
     let Some(csv) = csv else {
         return run_scenario_with(plan, &scenario, &mut run, &mut |_, _| Ok(()));
     };
+    if criteria == Criteria::Skip {
+        // The CSV file is created with the full run's first row.
+        let mut writer: Option<CsvWriter> = None;
+        let outcome = run_scenario_with(plan, &scenario, &mut run, &mut |t, row| {
+            if writer.is_none() {
+                writer = Some(CsvWriter::create(csv, plan)?);
+            }
+            writer.as_mut().expect("just created").row(t, row)
+        })?;
+        if let Some(w) = writer {
+            w.finish()?;
+        }
+        return Ok(outcome);
+    }
     let resolved = resolve_with(plan, &scenario, &mut run)?;
     let mut tracker = Tracker::new(plan, &scenario)?;
     let ov = overrides(plan, &scenario, resolved.v0, resolved.barrier_distance)?;

@@ -522,3 +522,38 @@ fn a_step_that_does_not_divide_the_phases_is_refused() {
     );
     assert!(!d.path().join("out").exists(), "a refused run made --out");
 }
+
+#[test]
+fn no_criteria_skips_the_criteria_run_and_changes_nothing_else() {
+    let dir = tempfile::tempdir().unwrap();
+    let (full, lean) = (dir.path().join("full"), dir.path().join("lean"));
+    for (out, extra) in [(&full, &[][..]), (&lean, &["--no-criteria"][..])] {
+        let mut args = vec!["--only", "case2"];
+        args.extend_from_slice(extra);
+        let o = study(out, &args);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    // The 1 ms CSV and the resolved parameter set are the same bytes.
+    for name in ["case2.csv", "case2.ssv"] {
+        let a = std::fs::read(full.join(name)).unwrap();
+        let b = std::fs::read(lean.join(name)).unwrap();
+        assert!(a == b, "{name} differs with --no-criteria");
+    }
+    // No criteria record, no ISO-MME, no criteria in the summary; the peaks are the same.
+    assert!(full.join("case2_10khz.csv").is_file() && full.join("isomme").is_dir());
+    assert!(!lean.join("case2_10khz.csv").exists() && !lean.join("isomme").exists());
+    let read = |d: &Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(d.join("summary.json")).unwrap()).unwrap()
+    };
+    let (a, b) = (read(&full), read(&lean));
+    assert!(a["case2"].get("hic15").is_some());
+    assert!(b["case2"].get("hic15").is_none(), "{}", b["case2"]);
+    for key in [
+        "max_crush_m",
+        "max_pitch_deg",
+        "max_theta2_deg",
+        "max_head_displacement_m",
+    ] {
+        assert_eq!(a["case2"][key], b["case2"][key], "{key}");
+    }
+}

@@ -46,7 +46,8 @@ Runs every benchmark of docs/benchmarks.md (needs dist/ from ./build.sh) and wri
   --study-runs N    paired whole-study runs, co-simulated and monolithic (default 5)
   --sweep-reps N    repetitions of each sweep configuration, and children per simulated
                     length (default 3)
-  --old-vs-new-runs N  pairs of one-core studies, commit bf9c86b vs this tree (default 5)
+  --old-vs-new-runs N  one-core studies of commit bf9c86b, this tree and this tree with
+                    --no-criteria, in rotating order (default 5 of each)
   --only-old-vs-new just that section (7): builds bf9c86b in target/bench-old the first time
   --no-fmpy         skip the fmpy master (section 3b)
   --help            this text

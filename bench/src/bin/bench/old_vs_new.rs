@@ -133,8 +133,14 @@ fn children_cpu() -> f64 {
     s(u.ru_utime) + s(u.ru_stime)
 }
 
-/// One `taskset -c 0 crashsim study --jobs 1` into a fresh folder: (wall s, CPU s, summary).
-fn study_once(exe: &Path, ssp: &Path, out: &Path) -> Res<(f64, f64, serde_json::Value)> {
+/// One `taskset -c 0 crashsim study --jobs 1 EXTRA` into a fresh folder: (wall s, CPU s,
+/// summary).
+fn study_once(
+    exe: &Path,
+    ssp: &Path,
+    out: &Path,
+    extra: &[&str],
+) -> Res<(f64, f64, serde_json::Value)> {
     if out.exists() {
         std::fs::remove_dir_all(out)?;
     }
@@ -149,6 +155,7 @@ fn study_once(exe: &Path, ssp: &Path, out: &Path) -> Res<(f64, f64, serde_json::
         .arg("--out")
         .arg(out)
         .args(["--jobs", "1"])
+        .args(extra)
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .status()
@@ -195,7 +202,7 @@ fn peak_deviations(old: &serde_json::Value, new: &serde_json::Value) -> Vec<(Str
     dev
 }
 
-/// Runs the section: `runs` pairs, alternating which side goes first.
+/// Runs the section: `runs` triples (old, new, new `--no-criteria`) in rotating order.
 pub fn section_old_vs_new(
     md: &mut String,
     root: &Path,
@@ -214,36 +221,49 @@ pub fn section_old_vs_new(
     std::fs::create_dir_all(&tmp)?;
     let (mut old, mut new, mut ratio, mut cpu_ratio) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut lean_ratio, mut lean_cpu_ratio) = (Vec::new(), Vec::new());
     let mut rows = String::new();
     let mut last = None;
     for k in 0..runs {
-        progress(&format!("study bf9c86b vs now, pair {} of {runs}", k + 1));
-        let o_run = || study_once(&old_exe, &old_ssp, &tmp.join("old"));
-        let n_run = || study_once(&new_exe, &new_ssp, &tmp.join("new"));
-        let (o, n) = if k % 2 == 0 {
-            let o = o_run()?;
-            (o, n_run()?)
-        } else {
-            let n = n_run()?;
-            (o_run()?, n)
+        progress(&format!("study bf9c86b vs now, triple {} of {runs}", k + 1));
+        // Old, new, and new without the criteria run (what the old study wrote), in an order
+        // that rotates from one triple to the next.
+        let mut got: [Option<(f64, f64, serde_json::Value)>; 3] = [None, None, None];
+        for j in 0..3 {
+            let which = (j + k) % 3;
+            got[which] = Some(match which {
+                0 => study_once(&old_exe, &old_ssp, &tmp.join("old"), &[])?,
+                1 => study_once(&new_exe, &new_ssp, &tmp.join("new"), &[])?,
+                _ => study_once(&new_exe, &new_ssp, &tmp.join("lean"), &["--no-criteria"])?,
+            });
+        }
+        let [Some(o), Some(n), Some(l)] = got else {
+            return Err(err("a study run is missing"));
         };
         let _ = writeln!(
             rows,
-            "| {} | {} | {} | {:.3} | {} | {} | {:.3} |",
+            "| {} | {} | {} | {:.3} | {} | {:.3} | {} | {} | {:.3} | {} | {:.3} |",
             k + 1,
             format_time(o.0),
             format_time(n.0),
             n.0 / o.0,
+            format_time(l.0),
+            l.0 / o.0,
             format_time(o.1),
             format_time(n.1),
-            n.1 / o.1
+            n.1 / o.1,
+            format_time(l.1),
+            l.1 / o.1
         );
         old.push(o.0);
         new.push(n.0);
         ratio.push(n.0 / o.0);
         cpu_ratio.push(n.1 / o.1);
+        lean_ratio.push(l.0 / o.0);
+        lean_cpu_ratio.push(l.1 / o.1);
         last = Some((o.2, n.2));
     }
+    let lean = (Summary::of(&lean_ratio), Summary::of(&lean_cpu_ratio));
     let res = OldVsNew {
         old: Summary::of(&old),
         new: Summary::of(&new),
@@ -256,22 +276,28 @@ pub fn section_old_vs_new(
         "`taskset -c 0 crashsim study --jobs 1` (validation and cases 1-5, CSVs, criteria runs, \
          ISO-MME; the old one a child process per scenario, the new one a worker process), \
          commit {OLD} (built in \
-         `target/bench-old/{OLD}`) against this tree, {runs} pairs, alternating which goes \
-         first. Wall-clock and CPU time (user + system of the study and its children; the \
-         machine is shared, so the CPU ratio is the steadier one). Target: new / old <= 0.1.\n"
+         `target/bench-old/{OLD}`) against this tree, and this tree's study with \
+         `--no-criteria` (\"lean\": the 1 ms CSVs and the peaks, the files the old study \
+         wrote; the criteria run came after it), {runs} triples in rotating order. Wall-clock \
+         and CPU time (user + system of the study and its children; the machine is shared, so \
+         the CPU ratio is the steadier one; the wall time includes the `fsync` of every result \
+         file, which the old study did not do). Target: new / old <= 0.1.\n"
     );
     md.push_str(
-        "| pair | old wall | new wall | new / old | old CPU | new CPU | new / old (CPU) |\n\
-         |---|---|---|---|---|---|---|\n",
+        "| run | old wall | new wall | new / old | lean wall | lean / old | old CPU | new CPU | \
+         new / old (CPU) | lean CPU | lean / old (CPU) |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     md.push_str(&rows);
     let _ = writeln!(
         md,
-        "| median | {} | {} | {:.3} | | | {:.3} |\n",
+        "| median | {} | {} | {:.3} | | {:.3} | | | {:.3} | | {:.3} |\n",
         format_time(res.old.median),
         format_time(res.new.median),
         res.ratio.median,
-        res.cpu_ratio.median
+        lean.0.median,
+        res.cpu_ratio.median,
+        lean.1.median
     );
     if let Some((o, n)) = last {
         md.push_str(
