@@ -36,12 +36,12 @@ pub struct Options<'a> {
 }
 
 /// The signals that stop a study: the first asks for a clean stop, a second ends the program.
-struct Signals {
+pub(crate) struct Signals {
     which: Arc<AtomicUsize>,
 }
 
 impl Signals {
-    fn install() -> Result<Signals, Error> {
+    pub(crate) fn install() -> Result<Signals, Error> {
         use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
         let stop = Arc::new(AtomicBool::new(false));
         let which = Arc::new(AtomicUsize::new(0));
@@ -55,7 +55,7 @@ impl Signals {
         Ok(Signals { which })
     }
 
-    fn caught(&self) -> Option<i32> {
+    pub(crate) fn caught(&self) -> Option<i32> {
         match self.which.load(Ordering::SeqCst) {
             0 => None,
             s => Some(s as i32),

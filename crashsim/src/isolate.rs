@@ -646,7 +646,7 @@ fn spawn(
 }
 
 /// A signal's name and what it usually means.
-fn signal_name(sig: i32) -> String {
+pub(crate) fn signal_name(sig: i32) -> String {
     let what = match sig {
         libc::SIGSEGV => "SIGSEGV, invalid memory access",
         libc::SIGBUS => "SIGBUS, bus error",

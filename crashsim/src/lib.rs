@@ -14,6 +14,7 @@ pub mod plan;
 pub mod scenario;
 pub mod ssd;
 pub mod study;
+pub mod sweep;
 pub mod unit;
 
 /// An error with a message that says what failed and why.

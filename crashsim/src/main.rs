@@ -43,6 +43,41 @@ enum Command {
     /// occupant.neck_moment, OLC vehicle.v. The channels are filtered as SAE J211 / ISO 6487
     /// prescribe.
     Criteria(CriteriaArgs),
+    /// Runs a parameter sweep (SPEC.json: a base scenario, what to vary, a grid or a Latin
+    /// hypercube) across all cores and writes DIR/sweep.parquet and DIR/sweep.csv, one row per
+    /// run (docs/sweep.md). A failed run is a row with its error; a rerun into the same DIR
+    /// skips the finished rows.
+    Sweep(SweepArgs),
+    /// A sweep's worker: reads job lines (`crashsim sweep SPEC --plan`) on stdin, writes one
+    /// row line per job on stdout (what the Dask master runs on each worker).
+    #[command(hide = true)]
+    SweepWorker(SystemArgs),
+}
+
+#[derive(Args, Debug)]
+struct SweepArgs {
+    /// The sweep: {"base": SCENARIO, "vary": {"NAME": [values] or [min, max]}, "design":
+    /// "grid" or {"latin_hypercube": N, "seed": S}}.
+    #[arg(value_name = "SPEC.json")]
+    spec: PathBuf,
+    #[command(flatten)]
+    system: SystemArgs,
+    /// Folder of the results (replaced whole when the sweep is complete).
+    #[arg(long, value_name = "DIR", required_unless_present = "plan")]
+    out: Option<PathBuf>,
+    /// Runs in parallel, each in a worker process (default: the number of cores).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=1024))]
+    jobs: Option<u64>,
+    /// Finished rows to take instead of running them (row lines of `crashsim sweep-worker`
+    /// or a DIR/sweep.journal). Repeat for several files.
+    #[arg(long = "rows", value_name = "FILE")]
+    rows: Vec<PathBuf>,
+    /// Run again the runs whose finished row is an error.
+    #[arg(long)]
+    retry_failed: bool,
+    /// Print the runs as job lines (JSON, one a line) and exit.
+    #[arg(long)]
+    plan: bool,
 }
 
 #[derive(Args, Debug)]
@@ -319,6 +354,36 @@ fn study(args: &StudyArgs) -> Result<(), Error> {
     result
 }
 
+fn sweep(args: &SweepArgs) -> Result<(), Error> {
+    let spec = crashsim::sweep::Spec::read(&args.spec)?;
+    let (ssp, controller) = (&args.system.ssp, args.system.controller.as_deref());
+    let Some(out) = args.out.as_deref().filter(|_| !args.plan) else {
+        let text = crashsim::sweep::print_plan(&spec, ssp, controller)?;
+        return say(text.trim_end());
+    };
+    let s = crashsim::sweep::run(&crashsim::sweep::Options {
+        spec: &args.spec,
+        ssp,
+        controller,
+        out,
+        jobs: args.jobs.map_or_else(
+            || std::thread::available_parallelism().map_or(1, |n| n.get()),
+            |n| n as usize,
+        ),
+        rows: &args.rows,
+        retry_failed: args.retry_failed,
+        progress: std::io::stderr().is_terminal(),
+    })?;
+    say(&format!(
+        "{} runs ({} made, {} finished before), {} failed: wrote {}/sweep.parquet and sweep.csv",
+        s.runs,
+        s.made,
+        s.taken,
+        s.failed,
+        out.display()
+    ))
+}
+
 fn check(args: &SystemArgs) -> Result<(), Error> {
     let (system, plan) = load(args)?;
     plan.instantiate_each()?;
@@ -358,6 +423,10 @@ fn main() {
         Command::Check(args) => check(args),
         Command::Scenarios => say(&serde_json::to_string_pretty(&scenario::paper()).expect("json")),
         Command::Criteria(args) => criteria_command(args),
+        Command::Sweep(args) => sweep(args),
+        Command::SweepWorker(args) => {
+            crashsim::sweep::worker_main(&args.ssp, args.controller.as_deref())
+        }
     };
     if let Err(e) = result {
         note(&format!("crashsim: {e}"));

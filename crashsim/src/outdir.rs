@@ -52,6 +52,9 @@ fn written_by_a_study(name: &OsStr, is_dir: bool) -> bool {
     }
     name == "summary.json"
         || name == "summary.md"
+        // A sweep's (crate::sweep): its table and the journal of its rows.
+        || name.ends_with(".parquet")
+        || name == "sweep.journal"
         || name.ends_with(".csv")
         || name.ends_with(".ssv")
 }
@@ -75,6 +78,24 @@ impl ResultDir {
     /// be replaced and makes a fresh staging folder. Refuses at once if another run holds the
     /// lock.
     pub fn begin(out: &Path) -> Result<ResultDir, Error> {
+        Self::begin_salvaging(out, None, &mut Vec::new())
+    }
+
+    /// [`ResultDir::begin`], and the content of the file `keep` of each staging folder that
+    /// an earlier run left beside `out` (read before those folders are removed): how a sweep
+    /// takes up the journal of a run that was stopped or killed
+    /// ([`ResultDir::abandon_keeping`]).
+    pub fn begin_keeping(out: &Path, keep: &str) -> Result<(ResultDir, Vec<Vec<u8>>), Error> {
+        let mut salvaged = Vec::new();
+        let dir = Self::begin_salvaging(out, Some(OsStr::new(keep)), &mut salvaged)?;
+        Ok((dir, salvaged))
+    }
+
+    fn begin_salvaging(
+        out: &Path,
+        keep: Option<&OsStr>,
+        salvaged: &mut Vec<Vec<u8>>,
+    ) -> Result<ResultDir, Error> {
         let name = out
             .file_name()
             .filter(|n| *n != "." && *n != "..")
@@ -92,7 +113,7 @@ impl ResultDir {
         std::fs::create_dir_all(&parent).map_err(|e| io_error(&parent, e))?;
         let lock = Lock::take(&parent.join(hidden(&name, ".crashsim.lock")), out)?;
         let prefix = hidden(&name, ".crashsim-");
-        recover_leftovers(&parent, &prefix, out)?;
+        recover_leftovers(&parent, &prefix, out, keep, salvaged)?;
         check_replaceable(out)?;
         let mut staging_name = prefix;
         staging_name.push(std::process::id().to_string());
@@ -154,7 +175,32 @@ impl ResultDir {
         Ok(())
     }
 
+    /// Ends the run without a commit (`--out` stays as it was) but keeps the file `keep` of
+    /// the staging folder for the next run into the same `--out` ([`ResultDir::begin_keeping`]
+    /// reads it); everything else of the staging folder is removed and the lock released.
+    pub fn abandon_keeping(mut self, keep: &str) {
+        if let Ok(entries) = std::fs::read_dir(&self.staging) {
+            for e in entries.flatten() {
+                if e.file_name() != OsStr::new(keep) {
+                    let p = e.path();
+                    let _ = match e.file_type() {
+                        Ok(t) if t.is_dir() => std::fs::remove_dir_all(&p),
+                        _ => std::fs::remove_file(&p),
+                    };
+                }
+            }
+        }
+        if let Some(mut lock) = self.lock.take() {
+            lock.release();
+        }
+        // Nothing left for `Drop` to remove: the staging folder stays with `keep` in it.
+        self.staging = PathBuf::new();
+    }
+
     fn cleanup(&mut self) {
+        if self.staging.as_os_str().is_empty() {
+            return;
+        }
         let _ = std::fs::remove_dir_all(&self.staging);
         if let Some(mut lock) = self.lock.take() {
             lock.release();
@@ -262,7 +308,13 @@ fn carry_over(old: &Path, new: &Path) -> Result<(), Error> {
 /// Removes the staging folders that killed runs left beside `out` (the caller holds the lock,
 /// so none of them is live). A kill between the two renames of [`exchange`]'s fallback leaves
 /// the old set in `<staging>/old` and no `out`: it is put back first.
-fn recover_leftovers(parent: &Path, prefix: &OsStr, out: &Path) -> Result<(), Error> {
+fn recover_leftovers(
+    parent: &Path,
+    prefix: &OsStr,
+    out: &Path,
+    keep: Option<&OsStr>,
+    salvaged: &mut Vec<Vec<u8>>,
+) -> Result<(), Error> {
     let entries = match std::fs::read_dir(parent) {
         Ok(e) => e,
         Err(e) => return Err(io_error(parent, e)),
@@ -285,6 +337,9 @@ fn recover_leftovers(parent: &Path, prefix: &OsStr, out: &Path) -> Result<(), Er
                     out.display()
                 ))
             })?;
+        }
+        if let Some(b) = keep.and_then(|k| std::fs::read(path.join(k)).ok()) {
+            salvaged.push(b);
         }
         std::fs::remove_dir_all(&path).map_err(|e| {
             Error::new(format!(
