@@ -674,4 +674,34 @@ mod tests {
         );
         drop(r);
     }
+
+    #[test]
+    fn an_abandoned_run_keeps_its_journal_for_the_next_one_only() {
+        let d = tempfile::tempdir().unwrap();
+        let out = d.path().join("sweep");
+        let (r, salvaged) = ResultDir::begin_keeping(&out, "journal.jsonl").unwrap();
+        assert!(salvaged.is_empty());
+        std::fs::write(r.staging().join("journal.jsonl"), "row 1\n").unwrap();
+        std::fs::write(r.result().join("sweep.csv"), "partial").unwrap();
+        let staging = r.staging().to_path_buf();
+        r.abandon_keeping("journal.jsonl");
+        // The staging folder holds the journal only; the lock is free; no `out`.
+        let names: Vec<_> = std::fs::read_dir(&staging)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names, ["journal.jsonl"]);
+        assert!(!out.exists());
+        let (r, salvaged) = ResultDir::begin_keeping(&out, "journal.jsonl").unwrap();
+        assert_eq!(salvaged, [b"row 1\n".to_vec()]);
+        assert!(!staging.exists() || staging == r.staging());
+        r.commit().unwrap();
+        // A plain begin removes such leftovers without reading them.
+        let (r, _) = ResultDir::begin_keeping(&out, "journal.jsonl").unwrap();
+        std::fs::write(r.staging().join("journal.jsonl"), "row 2\n").unwrap();
+        r.abandon_keeping("journal.jsonl");
+        drop(ResultDir::begin(&out).unwrap());
+        let (_r, salvaged) = ResultDir::begin_keeping(&out, "journal.jsonl").unwrap();
+        assert!(salvaged.is_empty());
+    }
 }
