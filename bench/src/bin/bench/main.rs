@@ -117,6 +117,7 @@ struct Figures {
     study: StudyResult,
     projected: Option<f64>,
     speedup: f64,
+    dask_speedup: f64,
     linear: f64,
     rss: f64,
     allocs: u64,
@@ -183,7 +184,7 @@ fn run_sections(
         None
     };
     progress("5. sweep");
-    let speedup = sweep::section_sweep(body, &plan, o.sweep_reps)?;
+    let (speedup, dask_speedup) = sweep::section_sweep(body, root, o.sweep_reps)?;
     progress("5b. simulated length and peak RSS (child processes)");
     let (linear, rss) = length::section_length(body, &st, o.sweep_reps)?;
     progress("6. allocations");
@@ -193,6 +194,7 @@ fn run_sections(
         study: st,
         projected,
         speedup,
+        dask_speedup,
         linear,
         rss,
         allocs,
@@ -238,10 +240,16 @@ fn targets(f: &Figures) -> Vec<Target> {
     }
     targets.extend([
         Target::new(
-            "sweep N = 100: throughput 2 threads / 1 thread",
+            "crashsim sweep, 100 runs: throughput 2 workers / 1 worker",
             f.speedup,
             Limit::AtLeast(1.8),
-            "see the CPU/wall column of section 5",
+            "section 5",
+        ),
+        Target::new(
+            "Dask sweep, 100 runs: throughput 2 workers / 1 worker",
+            f.dask_speedup,
+            Limit::AtLeast(1.7),
+            "section 5",
         ),
         Target::new(
             "peak RSS, 8 s / 0.8 s simulated (10× longer)",

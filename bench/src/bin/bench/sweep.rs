@@ -1,134 +1,160 @@
-//! Section 5: a sweep of N direct-impact scenarios on 1 and 2 worker threads sharing one plan.
+//! Section 5: sweep throughput on 100 runs, `crashsim sweep` on 1 and 2 worker processes and
+//! the Dask master (`python -m crashsim_fmpy.sweep --local N`) on 1 and 2 Dask workers.
+//! Reported, never asserted (the targets table marks the ratios).
 
 use crate::report::format_time;
 use crate::Res;
 use bench::stats::Summary;
-use crashsim::cosim::Plan;
-use crashsim::scenario::Scenario;
-use crashsim::study;
-use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::path::Path;
+use std::process::Command;
 use std::time::Instant;
 
-/// `n` direct impacts: cases 1-5 at speeds spread over 8-20 m/s (one speed, 55 km/h, for n <= 5).
-fn sweep_scenarios(n: usize) -> Vec<Scenario> {
-    let speeds = n.div_ceil(5).max(1);
-    let mut v = Vec::new();
-    for k in 0..speeds {
-        for case in 1..=5 {
-            if v.len() == n {
-                break;
-            }
-            let speed = if speeds == 1 {
-                55.0 / 3.6
-            } else {
-                8.0 + 12.0 * k as f64 / (speeds - 1) as f64
-            };
-            v.push(Scenario {
-                id: format!("sweep{}", v.len()),
-                title: format!("case {case} at {speed:.2} m/s"),
-                case,
-                impact_speed: speed,
-                precrash_time: 0.0,
-                after_impact: 0.4,
-                communication_step: 1e-3,
-                parameters: BTreeMap::new(),
-            });
-        }
-    }
-    v
+/// Runs of the benchmark's sweep.
+pub const RUNS: usize = 100;
+
+/// The benchmark's sweep: cases 1-5 × 20 impact speeds over 8-20 m/s, each a direct impact
+/// (`precrash_time` 0: no initial-speed search), 0.4 s after the impact, with its criteria run.
+fn spec_json() -> String {
+    let speeds: Vec<String> = (0..RUNS / 5)
+        .map(|k| format!("{:?}", 8.0 + 12.0 * k as f64 / (RUNS / 5 - 1) as f64))
+        .collect();
+    format!(
+        r#"{{"base": {{"id": "bench", "title": "bench sweep", "case": 1, "impact_speed": 10, "precrash_time": 0}},
+            "vary": {{"case": [1, 2, 3, 4, 5], "impact_speed": [{}]}}, "design": "grid"}}"#,
+        speeds.join(", ")
+    )
 }
 
-/// This thread's time on a CPU and waiting for one (runqueue), ns (/proc/thread-self/schedstat).
-fn thread_sched() -> (u64, u64) {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").unwrap_or_default();
-    let mut f = s.split_whitespace().map(|x| x.parse::<u64>().unwrap_or(0));
-    (f.next().unwrap_or(0), f.next().unwrap_or(0))
-}
-
-/// Wall seconds, CPU seconds and runqueue-wait seconds (summed over the workers) to run
-/// `list` on `threads` worker threads.
-fn run_sweep(plan: &Plan, list: &[Scenario], threads: usize) -> Res<(f64, f64, f64)> {
-    let next = AtomicUsize::new(0);
-    let (run_ns, wait_ns) = (AtomicU64::new(0), AtomicU64::new(0));
-    let failed = std::sync::Mutex::new(None);
+/// Wall seconds of one sweep into a fresh folder: `crashsim sweep --jobs n`, or (with `py`)
+/// the Dask master on a LocalCluster of n workers, timed from its own report (the cluster's
+/// start and the final write excluded, the time of the runs on the cluster).
+fn one(root: &Path, spec: &Path, dir: &Path, n: usize, py: Option<&Path>) -> Res<f64> {
+    let crashsim = root.join("target/release/crashsim");
+    let ssp = root.join("dist/crash.ssp");
+    let _ = std::fs::remove_dir_all(dir);
     let t0 = Instant::now();
-    std::thread::scope(|s| {
-        for _ in 0..threads {
-            s.spawn(|| {
-                let (r0, w0) = thread_sched();
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(sc) = list.get(i) else { break };
-                    if let Err(e) = study::run_scenario(plan, sc, None, None) {
-                        *failed.lock().expect("lock") = Some(e);
-                    }
-                }
-                let (r1, w1) = thread_sched();
-                run_ns.fetch_add(r1 - r0, Ordering::Relaxed);
-                wait_ns.fetch_add(w1 - w0, Ordering::Relaxed);
-            });
+    let mut cmd = match py {
+        None => {
+            let mut c = Command::new(&crashsim);
+            c.arg("sweep").arg(spec).arg("--jobs").arg(n.to_string());
+            c
         }
-    });
-    if let Some(e) = failed.into_inner().expect("lock") {
-        return Err(e);
+        Some(py) => {
+            let mut c = Command::new(py);
+            c.args(["-m", "crashsim_fmpy.sweep"])
+                .arg(spec)
+                .arg("--local")
+                .arg(n.to_string())
+                .arg("--crashsim")
+                .arg(&crashsim)
+                .env("PYTHONPATH", root.join("python"));
+            c
+        }
+    };
+    let o = cmd
+        .arg("--ssp")
+        .arg(&ssp)
+        .arg("--out")
+        .arg(dir)
+        .output()
+        .map_err(crate::err)?;
+    let wall = t0.elapsed().as_secs_f64();
+    let _ = std::fs::remove_dir_all(dir);
+    if !o.status.success() {
+        return Err(crate::err(format!(
+            "the benchmark's sweep failed: {}",
+            String::from_utf8_lossy(&o.stderr)
+        )));
     }
-    Ok((
-        t0.elapsed().as_secs_f64(),
-        run_ns.into_inner() as f64 * 1e-9,
-        wait_ns.into_inner() as f64 * 1e-9,
-    ))
+    if py.is_none() {
+        return Ok(wall);
+    }
+    // "N runs (N made on the cluster in X s), ..."
+    let out = String::from_utf8_lossy(&o.stdout);
+    out.split("on the cluster in ")
+        .nth(1)
+        .and_then(|s| s.split(' ').next())
+        .and_then(|s| s.parse().ok())
+        .ok_or_else(|| crate::err(format!("no time in the Dask master's report: {out}")))
 }
 
-pub fn section_sweep(md: &mut String, plan: &Plan, reps: usize) -> Res<f64> {
-    md.push_str("## 5. Sweep of N scenarios across cores\n\n");
-    md.push_str(
-        "Scenarios: impact speed (8-20 m/s) × case 1-5, each a direct impact \
-         (`precrash_time` 0, 0.4 s after impact, no search) run by `crashsim::study::run_scenario` \
-         (CSV off) on worker threads sharing one `Plan` (each run instantiates its own FMUs). \
-         Throughput = scenarios per wall second, median of the repetitions. From \
-         /proc/thread-self/schedstat, summed over the workers: on-CPU/wall is how many cores the \
-         workers actually got, runqueue-wait/wall how many were runnable but waiting for a CPU \
-         taken by other processes (on-CPU + wait ≈ threads means no worker ever blocked).\n\n",
+/// Throughput (runs per second, medians of `reps` pairwise repetitions) on 1 and 2 of
+/// `crashsim sweep`'s workers and of Dask workers; returns the two ratios 2/1 (NaN where not
+/// measured).
+pub fn section_sweep(md: &mut String, root: &Path, reps: usize) -> Res<(f64, f64)> {
+    md.push_str("## 5. Sweep throughput: crashsim sweep and Dask, 1 and 2 workers\n\n");
+    let _ = write!(
+        md,
+        "{RUNS} runs: cases 1-5 × 20 impact speeds over 8-20 m/s, each a direct impact \
+         (`precrash_time` 0, no initial-speed search), 0.4 s after the impact and its criteria \
+         run (10 kHz), one row each. `crashsim sweep --jobs N` (N worker processes, each loading \
+         the system once) and `python -m crashsim_fmpy.sweep --local N` (a Dask LocalCluster of N \
+         worker processes, each task a chunk of runs through `crashsim sweep-worker`; timed from \
+         the master's own report, the runs on the cluster only: the cluster's start, about 2 s, \
+         and the final write are not in it). The two Ns alternate within each repetition; \
+         medians of {reps}. Other processes share the 2 cores: a ratio below 2 is also the time \
+         they took.\n\n"
     );
-    md.push_str("| N | threads | wall (median) | spread | scenarios/s | on-CPU s / wall s | runqueue-wait s / wall s | 2 threads / 1 thread |\n|---|---|---|---|---|---|---|---|\n");
-    let mut speedup_100 = f64::NAN;
-    for n in [1usize, 10, 100] {
-        let list = sweep_scenarios(n);
-        let mut thr1 = 0.0;
-        for threads in [1usize, 2] {
-            let mut walls = Vec::new();
-            let (mut util, mut waits) = (Vec::new(), Vec::new());
-            for _ in 0..reps {
-                let (w, c, q) = run_sweep(plan, &list, threads)?;
-                walls.push(w);
-                util.push(c / w);
-                waits.push(q / w);
-            }
-            let s = Summary::of(&walls);
-            let thr = n as f64 / s.median;
-            let sp = if threads == 1 {
-                thr1 = thr;
-                String::new()
-            } else {
-                let x = thr / thr1;
-                if n == 100 {
-                    speedup_100 = x;
-                }
-                format!("{x:.2}×")
-            };
+    let crashsim = root.join("target/release/crashsim");
+    if !crashsim.is_file() {
+        md.push_str("Not measured: `target/release/crashsim` is missing (`./build.sh`).\n\n");
+        return Ok((f64::NAN, f64::NAN));
+    }
+    let work = std::env::temp_dir().join(format!("bench-sweep-{}", std::process::id()));
+    std::fs::create_dir_all(&work).map_err(crate::err)?;
+    let r = measure(md, root, &work, reps);
+    let _ = std::fs::remove_dir_all(&work);
+    r
+}
+
+fn measure(md: &mut String, root: &Path, work: &Path, reps: usize) -> Res<(f64, f64)> {
+    let spec = work.join("spec.json");
+    std::fs::write(&spec, spec_json()).map_err(crate::err)?;
+    let py = root.join(".venv/bin/python");
+    let dask = py.is_file()
+        && Command::new(&py)
+            .args(["-c", "import dask.distributed"])
+            .status()
+            .is_ok_and(|s| s.success());
+    md.push_str("| master | workers | wall (median) | spread | runs/s | 2 workers / 1 worker |\n|---|---|---|---|---|---|\n");
+    let mut ratios = (f64::NAN, f64::NAN);
+    let masters: &[(&str, Option<&Path>)] = if dask {
+        &[("crashsim sweep", None), ("Dask", Some(py.as_path()))]
+    } else {
+        &[("crashsim sweep", None)]
+    };
+    for (k, (name, py)) in masters.iter().enumerate() {
+        let (mut w1, mut w2) = (Vec::new(), Vec::new());
+        for _ in 0..reps {
+            w1.push(one(root, &spec, &work.join("out"), 1, *py)?);
+            w2.push(one(root, &spec, &work.join("out"), 2, *py)?);
+        }
+        let (s1, s2) = (Summary::of(&w1), Summary::of(&w2));
+        let ratio = s1.median / s2.median;
+        if k == 0 {
+            ratios.0 = ratio;
+        } else {
+            ratios.1 = ratio;
+        }
+        for (n, s) in [(1, &s1), (2, &s2)] {
             let _ = writeln!(
                 md,
-                "| {n} | {threads} | {} | ±{:.1} % | {:.1} | {:.2} | {:.2} | {sp} |",
+                "| {name} | {n} | {} | ±{:.1} % | {:.1} | {} |",
                 format_time(s.median),
                 s.iqr_pct() / 2.0,
-                thr,
-                Summary::of(&util).median,
-                Summary::of(&waits).median
+                RUNS as f64 / s.median,
+                if n == 2 {
+                    format!("{ratio:.2}×")
+                } else {
+                    String::new()
+                }
             );
         }
     }
+    if !dask {
+        md.push_str("\nDask: not measured (`.venv` has no dask.distributed: `pip install -r tests/requirements.txt`).\n");
+    }
     md.push('\n');
-    Ok(speedup_100)
+    Ok(ratios)
 }
