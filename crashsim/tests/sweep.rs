@@ -258,3 +258,49 @@ fn a_bad_spec_is_refused_before_any_run_with_out_untouched() {
         assert!(!out.exists());
     }
 }
+
+#[test]
+fn a_latin_hypercube_is_the_same_on_every_machine() {
+    // The runs of a seeded design, pinned: SplitMix64 and IEEE arithmetic only, so any
+    // machine gives these bits (a change of the sampling shows here).
+    let p = Place::new();
+    let spec = p.path("lhs.json");
+    std::fs::write(
+        &spec,
+        r#"{"base": {"id": "l", "title": "lhs", "case": 5, "impact_speed": 15, "precrash_time": 1.5},
+            "vary": {"impact_speed": [8, 18], "case": [1, 5], "vehicle.mu_peak": [0.3, 0.9]},
+            "design": {"latin_hypercube": 5, "seed": 2026}}"#,
+    )
+    .unwrap();
+    let o = crashsim()
+        .arg("sweep")
+        .arg(&spec)
+        .arg("--plan")
+        .arg("--ssp")
+        .arg(dist("crash.ssp"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let got: Vec<(f64, i64, f64)> = String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .map(|l| {
+            let v: Value = serde_json::from_str(l).unwrap();
+            let s = &v["scenario"];
+            (
+                s["impact_speed"].as_f64().unwrap(),
+                s["case"].as_i64().unwrap(),
+                s["parameters"]["vehicle"]["mu_peak"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        got,
+        [
+            (15.583209528601579, 3, 0.8623944685737555),
+            (9.452808432962032, 1, 0.3182444206030897),
+            (13.906019820084845, 4, 0.5887337754155588),
+            (17.60909329605756, 2, 0.4731103526857484),
+            (10.669691257691966, 5, 0.7382256284085305),
+        ]
+    );
+}
