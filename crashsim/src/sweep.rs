@@ -1061,6 +1061,25 @@ pub struct Summary {
 pub fn run(opts: &Options) -> Result<Summary, Error> {
     let spec = Spec::read(opts.spec)?;
     let (dir, salvaged) = ResultDir::begin_keeping(opts.out, JOURNAL)?;
+    // The journal of this run starts with the journals it takes up, so that a run that stops
+    // (whatever the reason, a refused spec too) passes them on.
+    let journal_path = dir.staging().join(JOURNAL);
+    let jerr = |e: std::io::Error| Error::new(format!("{}: {e}", journal_path.display()));
+    let mut journal = std::fs::File::create(&journal_path)
+        .map(std::io::BufWriter::new)
+        .map_err(jerr)?;
+    for b in &salvaged {
+        journal.write_all(b).map_err(jerr)?;
+        if !b.ends_with(b"\n") && !b.is_empty() {
+            journal.write_all(b"\n").map_err(jerr)?;
+        }
+    }
+    journal.flush().map_err(jerr)?;
+    let staged = Staged {
+        dir: Some(dir),
+        journal: journal_path.clone(),
+    };
+    let dir = staged.dir.as_ref().expect("just set");
     let signals = Signals::install()?;
     let tmp = dir.work().join("tmp");
     std::fs::create_dir_all(&tmp).map_err(|e| Error::new(format!("{}: {e}", tmp.display())))?;
@@ -1085,18 +1104,6 @@ pub fn run(opts: &Options) -> Result<Summary, Error> {
     }
     let mut rows: Vec<Option<Row>> = runs.iter().map(|r| done.remove(&r.key)).collect();
     let taken = rows.iter().flatten().count();
-    // The journal of this run starts with the rows it takes (a stop keeps them all).
-    let journal_path = dir.staging().join(JOURNAL);
-    let mut journal = std::fs::File::create(&journal_path)
-        .map(std::io::BufWriter::new)
-        .map_err(|e| Error::new(format!("{}: {e}", journal_path.display())))?;
-    let jerr = |e: std::io::Error| Error::new(format!("{}: {e}", journal_path.display()));
-    for (i, r) in rows.iter().enumerate() {
-        if let Some(r) = r {
-            writeln!(journal, "{}", r.line(i)).map_err(jerr)?;
-        }
-    }
-    journal.flush().map_err(jerr)?;
     let todo: Vec<Run> = runs
         .iter()
         .zip(&rows)
@@ -1166,7 +1173,7 @@ pub fn run(opts: &Options) -> Result<Summary, Error> {
     let finished = rows.iter().flatten().count();
     match outcome {
         Err(Stopped::Signal(sig)) => {
-            dir.abandon_keeping(JOURNAL);
+            drop(staged);
             eprintln!(
                 "crashsim: stopped by signal {sig}; {} is as it was; the {finished} finished rows are kept for the next sweep into it",
                 opts.out.display()
@@ -1174,7 +1181,6 @@ pub fn run(opts: &Options) -> Result<Summary, Error> {
             std::process::exit(128 + sig)
         }
         Err(Stopped::Error(e)) => {
-            dir.abandon_keeping(JOURNAL);
             return Err(Error::new(format!(
                 "{e} ({} is as it was; the {finished} finished rows are kept for the next sweep into it)",
                 opts.out.display()
@@ -1198,16 +1204,35 @@ pub fn run(opts: &Options) -> Result<Summary, Error> {
     let p = result.join(DIR_JOURNAL);
     std::fs::write(&p, j).map_err(|e| Error::new(format!("{}: {e}", p.display())))?;
     if let Some(sig) = signals.caught() {
-        dir.abandon_keeping(JOURNAL);
+        drop(staged);
         std::process::exit(128 + sig)
     }
-    dir.commit()?;
+    let mut staged = staged;
+    staged.dir.take().expect("not yet committed").commit()?;
     Ok(Summary {
         runs: runs.len(),
         made,
         taken,
         failed: rows.iter().filter(|r| r.status != "ok").count(),
     })
+}
+
+/// The staging folder of a sweep until its commit: dropped before (an error, a signal), it
+/// keeps its journal for the next sweep into the same folder if the journal holds rows, and
+/// is removed otherwise.
+struct Staged {
+    dir: Option<ResultDir>,
+    journal: PathBuf,
+}
+
+impl Drop for Staged {
+    fn drop(&mut self) {
+        if let Some(d) = self.dir.take() {
+            if std::fs::metadata(&self.journal).is_ok_and(|m| m.len() > 0) {
+                d.abandon_keeping(JOURNAL);
+            }
+        }
+    }
 }
 
 enum Stopped {

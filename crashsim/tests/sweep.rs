@@ -304,3 +304,96 @@ fn a_latin_hypercube_is_the_same_on_every_machine() {
         ]
     );
 }
+
+#[test]
+fn a_stopped_sweep_is_taken_up_by_the_next_one_even_after_a_refused_one() {
+    let p = Place::new();
+    let spec = p.path("spec.json");
+    let speeds: Vec<String> = (0..60)
+        .map(|k| format!("{}", 8.0 + 0.1 * k as f64))
+        .collect();
+    std::fs::write(
+        &spec,
+        format!(
+            r#"{{"base": {{"id": "s", "title": "short", "case": 2, "impact_speed": 10, "precrash_time": 0, "after_impact": 0.1}},
+                "vary": {{"impact_speed": [{}]}}}}"#,
+            speeds.join(", ")
+        ),
+    )
+    .unwrap();
+    let bad = p.path("bad.json");
+    std::fs::write(
+        &bad,
+        r#"{"base": {"id": "s", "title": "t", "case": 2, "impact_speed": 10, "precrash_time": 0}, "vary": {"vehicle.mu_peek": [0.3]}}"#,
+    )
+    .unwrap();
+    let out = p.path("sweep");
+    let cmd = |spec: &Path, out: &Path| {
+        let mut c = crashsim();
+        c.arg("sweep")
+            .arg(spec)
+            .arg("--ssp")
+            .arg(dist("crash.ssp"))
+            .arg("--out")
+            .arg(out)
+            .args(["--jobs", "1"]);
+        c
+    };
+    let mut child = cmd(&spec, &out)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    // Wait for a few rows in the journal of its staging folder, then Ctrl-C.
+    let journal = p.path(&format!(".sweep.crashsim-{}/journal.jsonl", child.id()));
+    let rows = |j: &Path| {
+        std::fs::read_to_string(j)
+            .map(|t| t.lines().count())
+            .unwrap_or(0)
+    };
+    while rows(&journal) < 3 {
+        assert!(child.try_wait().unwrap().is_none(), "the sweep ended first");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    // SAFETY: a signal to our own child.
+    unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
+    let st = child.wait().unwrap();
+    assert_eq!(st.code(), Some(130));
+    assert!(!out.exists());
+    let kept = rows(&journal);
+    assert!((3..60).contains(&kept), "{kept}");
+    // A refused sweep into the same folder passes the journal on.
+    let o = cmd(&bad, &out).output().unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    assert!(!out.exists());
+    // The next sweep makes only the rest, and its files are those of a sweep never stopped.
+    let o = cmd(&spec, &out).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        said.contains(&format!(
+            "60 runs ({} made, {kept} finished before)",
+            60 - kept
+        )),
+        "{said}"
+    );
+    let fresh = p.path("fresh");
+    let o = cmd(&spec, &fresh).output().unwrap();
+    assert!(o.status.success());
+    for f in ["sweep.csv", "sweep.parquet", "sweep.journal"] {
+        assert!(
+            std::fs::read(out.join(f)).unwrap() == std::fs::read(fresh.join(f)).unwrap(),
+            "{f} differs"
+        );
+    }
+    // Nothing is left beside the folders.
+    let mut names: Vec<String> = std::fs::read_dir(p.root.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        ["bad.json", "fresh", "scen", "spec.json", "sweep", "tmp"]
+    );
+}
