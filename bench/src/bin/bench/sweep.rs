@@ -26,14 +26,28 @@ fn spec_json() -> String {
     )
 }
 
+/// CPU seconds (user + system) of this process's waited-for children and their waited-for
+/// children (`cutime + cstime` of /proc/self/stat, in USER_HZ = 100 ticks a second).
+fn children_cpu() -> f64 {
+    let s = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    // The fields after the command name (which is in parentheses and may hold spaces).
+    let rest = s.rsplit_once(')').map_or("", |(_, r)| r);
+    let f: Vec<f64> = rest
+        .split_whitespace()
+        .map(|x| x.parse().unwrap_or(0.0))
+        .collect();
+    // cutime and cstime are fields 16 and 17 of the line, 14 and 15 after the name.
+    (f.get(13).unwrap_or(&0.0) + f.get(14).unwrap_or(&0.0)) / 100.0
+}
+
 /// Wall seconds of one sweep into a fresh folder: `crashsim sweep --jobs n`, or (with `py`)
 /// the Dask master on a LocalCluster of n workers, timed from its own report (the cluster's
 /// start and the final write excluded, the time of the runs on the cluster).
-fn one(root: &Path, spec: &Path, dir: &Path, n: usize, py: Option<&Path>) -> Res<f64> {
+fn one(root: &Path, spec: &Path, dir: &Path, n: usize, py: Option<&Path>) -> Res<(f64, f64)> {
     let crashsim = root.join("target/release/crashsim");
     let ssp = root.join("dist/crash.ssp");
     let _ = std::fs::remove_dir_all(dir);
-    let t0 = Instant::now();
+    let (t0, c0) = (Instant::now(), children_cpu());
     let mut cmd = match py {
         None => {
             let mut c = Command::new(&crashsim);
@@ -60,6 +74,8 @@ fn one(root: &Path, spec: &Path, dir: &Path, n: usize, py: Option<&Path>) -> Res
         .output()
         .map_err(crate::err)?;
     let wall = t0.elapsed().as_secs_f64();
+    // The cores the whole run got: CPU over its wall time (the Dask master's start included).
+    let cores = (children_cpu() - c0) / wall;
     let _ = std::fs::remove_dir_all(dir);
     if !o.status.success() {
         return Err(crate::err(format!(
@@ -68,7 +84,7 @@ fn one(root: &Path, spec: &Path, dir: &Path, n: usize, py: Option<&Path>) -> Res
         )));
     }
     if py.is_none() {
-        return Ok(wall);
+        return Ok((wall, cores));
     }
     // "N runs (N made on the cluster in X s), ..."
     let out = String::from_utf8_lossy(&o.stdout);
@@ -76,6 +92,7 @@ fn one(root: &Path, spec: &Path, dir: &Path, n: usize, py: Option<&Path>) -> Res
         .nth(1)
         .and_then(|s| s.split(' ').next())
         .and_then(|s| s.parse().ok())
+        .map(|t| (t, cores))
         .ok_or_else(|| crate::err(format!("no time in the Dask master's report: {out}")))
 }
 
@@ -93,8 +110,10 @@ pub fn section_sweep(md: &mut String, root: &Path, reps: usize) -> Res<(f64, f64
          worker processes, each task a chunk of runs through `crashsim sweep-worker`; timed from \
          the master's own report, the runs on the cluster only: the cluster's start, about 2 s, \
          and the final write are not in it). The two Ns alternate within each repetition; \
-         medians of {reps}. Other processes share the 2 cores: a ratio below 2 is also the time \
-         they took.\n\n"
+         medians of {reps}. Cores obtained: the CPU time of all the run's processes over its \
+         wall time; where 2 workers obtain little more than 1 core, the ratio measures the other \
+         processes on the machine (with the kernel's autogroup scheduling, CPU is shared per \
+         session, whatever the number of processes in it), not the sweep.\n\n"
     );
     let crashsim = root.join("target/release/crashsim");
     if !crashsim.is_file() {
@@ -117,7 +136,7 @@ fn measure(md: &mut String, root: &Path, work: &Path, reps: usize) -> Res<(f64, 
             .args(["-c", "import dask.distributed"])
             .status()
             .is_ok_and(|s| s.success());
-    md.push_str("| master | workers | wall (median) | spread | runs/s | 2 workers / 1 worker |\n|---|---|---|---|---|---|\n");
+    md.push_str("| master | workers | wall (median) | spread | runs/s | cores obtained | 2 workers / 1 worker |\n|---|---|---|---|---|---|---|\n");
     let mut ratios = (f64::NAN, f64::NAN);
     let masters: &[(&str, Option<&Path>)] = if dask {
         &[("crashsim sweep", None), ("Dask", Some(py.as_path()))]
@@ -125,12 +144,17 @@ fn measure(md: &mut String, root: &Path, work: &Path, reps: usize) -> Res<(f64, 
         &[("crashsim sweep", None)]
     };
     for (k, (name, py)) in masters.iter().enumerate() {
-        let (mut w1, mut w2) = (Vec::new(), Vec::new());
+        let (mut w1, mut w2, mut c1, mut c2) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         for _ in 0..reps {
-            w1.push(one(root, &spec, &work.join("out"), 1, *py)?);
-            w2.push(one(root, &spec, &work.join("out"), 2, *py)?);
+            let (w, c) = one(root, &spec, &work.join("out"), 1, *py)?;
+            w1.push(w);
+            c1.push(c);
+            let (w, c) = one(root, &spec, &work.join("out"), 2, *py)?;
+            w2.push(w);
+            c2.push(c);
         }
         let (s1, s2) = (Summary::of(&w1), Summary::of(&w2));
+        let cores = [Summary::of(&c1).median, Summary::of(&c2).median];
         let ratio = s1.median / s2.median;
         if k == 0 {
             ratios.0 = ratio;
@@ -140,10 +164,11 @@ fn measure(md: &mut String, root: &Path, work: &Path, reps: usize) -> Res<(f64, 
         for (n, s) in [(1, &s1), (2, &s2)] {
             let _ = writeln!(
                 md,
-                "| {name} | {n} | {} | ±{:.1} % | {:.1} | {} |",
+                "| {name} | {n} | {} | ±{:.1} % | {:.1} | {:.2} | {} |",
                 format_time(s.median),
                 s.iqr_pct() / 2.0,
                 RUNS as f64 / s.median,
+                cores[n - 1],
                 if n == 2 {
                     format!("{ratio:.2}×")
                 } else {
