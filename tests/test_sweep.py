@@ -1,7 +1,8 @@
 """The Dask sweep (python -m crashsim_fmpy.sweep, issue 13) against `crashsim sweep`: the same
 12-run grid through a LocalCluster of 2 workers gives the same table, compared as Parquet
 tables (pyarrow) and as CSV bytes; a failed run is a row with its error in both; the Parquet
-table holds what the CSV says."""
+table holds what the CSV says; through --scheduler, an FMU that crashes its worker process is the
+same row as in a local sweep."""
 
 from __future__ import annotations
 
@@ -94,3 +95,47 @@ def test_the_parquet_table_holds_what_the_csv_says(sweeps):
                 assert float(text).hex() == v.hex(), (name, i, text, v)
             else:
                 assert text == str(v), (name, i)
+
+
+def test_a_crashing_fmu_is_the_same_row_on_a_scheduler_as_locally(tmp_path):
+    """Through --scheduler (a running cluster) with the controller that dereferences NULL in
+    case 3: those runs are rows with the worker's death, the others ok, and both masters write
+    the same bytes."""
+    require_built()
+    import sys
+
+    if str(PYTHON_DIR) not in sys.path:
+        sys.path.insert(0, str(PYTHON_DIR))
+    from dask.distributed import LocalCluster
+
+    from crashsim_fmpy import sweep
+
+    segv = SSP.parent / "fixtures" / "pi_controller_segv.fmu"
+    spec = tmp_path / "spec.json"
+    spec.write_text(
+        json.dumps(
+            {
+                "base": {"id": "s", "title": "short", "case": 1, "impact_speed": 10, "precrash_time": 0, "after_impact": 0.05},
+                "vary": {"case": [1, 3, 2], "impact_speed": [8, 12]},
+            }
+        )
+    )
+    local = tmp_path / "local"
+    subprocess.run(
+        [str(CRASHSIM), "sweep", str(spec), "--ssp", str(SSP), "--controller", str(segv), "--out", str(local)],
+        check=True,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as cluster:
+        args = [str(spec), "--scheduler", cluster.scheduler_address, "--out", str(tmp_path / "dask")]
+        args += ["--crashsim", str(CRASHSIM), "--ssp", str(SSP), "--controller", str(segv)]
+        assert sweep.main(args) == 0
+    t = pq.read_table(tmp_path / "dask" / "sweep.parquet").to_pylist()
+    status = [(r["case"], r["status"]) for r in t]
+    assert [s for c, s in status if c != 3] == ["ok"] * 4
+    for c, s in status:
+        if c == 3:
+            assert "worker process died" in s and "SIGSEGV" in s, s
+    assert (local / "sweep.csv").read_bytes() == (tmp_path / "dask" / "sweep.csv").read_bytes()
+    assert (local / "sweep.parquet").read_bytes() == (tmp_path / "dask" / "sweep.parquet").read_bytes()
