@@ -784,7 +784,7 @@ fn assign(spec: &Spec, w: &mut Worker, i: usize, scenario: &Scenario) -> Result<
 }
 
 /// A signal's name and what it usually means.
-fn signal_name(sig: i32) -> String {
+pub(crate) fn signal_name(sig: i32) -> String {
     let what = match sig {
         libc::SIGSEGV => "SIGSEGV, invalid memory access",
         libc::SIGBUS => "SIGBUS, bus error",
