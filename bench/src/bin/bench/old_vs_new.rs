@@ -27,6 +27,9 @@ pub struct OldVsNew {
     pub ratio: Summary,
     /// new / old of the CPU time (user + system of the study and its children).
     pub cpu_ratio: Summary,
+    /// new `--no-criteria` / old, wall-clock and CPU (the same files as the old study).
+    pub lean_ratio: Summary,
+    pub lean_cpu_ratio: Summary,
 }
 
 fn run(cmd: &mut Command, what: &str) -> Res<()> {
@@ -263,12 +266,13 @@ pub fn section_old_vs_new(
         lean_cpu_ratio.push(l.1 / o.1);
         last = Some((o.2, n.2));
     }
-    let lean = (Summary::of(&lean_ratio), Summary::of(&lean_cpu_ratio));
     let res = OldVsNew {
         old: Summary::of(&old),
         new: Summary::of(&new),
         ratio: Summary::of(&ratio),
         cpu_ratio: Summary::of(&cpu_ratio),
+        lean_ratio: Summary::of(&lean_ratio),
+        lean_cpu_ratio: Summary::of(&lean_cpu_ratio),
     };
     md.push_str("## 7. The study on one core: bf9c86b vs now\n\n");
     let _ = writeln!(
@@ -295,9 +299,9 @@ pub fn section_old_vs_new(
         format_time(res.old.median),
         format_time(res.new.median),
         res.ratio.median,
-        lean.0.median,
+        res.lean_ratio.median,
         res.cpu_ratio.median,
-        lean.1.median
+        res.lean_cpu_ratio.median
     );
     if let Some((o, n)) = last {
         md.push_str(
