@@ -23,6 +23,12 @@ mapfile -t FMUS < <(sed -e 's/#.*//' -e 's/^[[:space:]]*//' -e 's/[[:space:]]*$/
 for id in "${FMUS[@]}"; do
     [[ $id =~ ^[a-z][a-z0-9_]*$ ]] || { echo "fmus.txt: \"$id\" is not a valid FMU name" >&2; exit 1; }
 done
+# The system FMUs: systems.txt (same format), each the crate fmu-<id>/ holding the study's system
+# (see package_system).
+mapfile -t SYSTEMS < <(sed -e 's/#.*//' -e 's/^[[:space:]]*//' -e 's/[[:space:]]*$//' -e '/^$/d' systems.txt)
+for id in "${SYSTEMS[@]}"; do
+    [[ $id =~ ^[a-z][a-z0-9_]*$ ]] || { echo "systems.txt: \"$id\" is not a valid FMU name" >&2; exit 1; }
+done
 
 # The shipped binaries (the FMUs' libraries, the crashsim in the wheel) link against GLIBC 2.17
 # (RHEL/CentOS 7 and later, manylinux2014) through cargo-zigbuild and zig, both from PyPI
@@ -148,6 +154,48 @@ PYEOF
     echo "packaged dist/crash.ssp"
 }
 
+# package_system ID: dist/ID.fmu, an FMU of systems.txt (dist/crash.fmu: the whole system as one
+# FMU, crate fmu-crash). Not in the generic loop of fmus.txt: it holds the other FMUs (so it is
+# packaged after them), and its library links the study's models as rlibs, so it is built in a
+# cargo run of its own (in one run with the models' `export` features their fmi2* symbols would
+# enter it too). resources/ holds the study's SSD with each component's source renamed to
+# <component>.fmu, its parameter sets, and each component's FMU.
+package_system() {
+    local id=$1
+    log "dist/$id.fmu: the whole system as one FMU (fmu-$id, GLIBC 2.17)"
+    CARGO_TARGET_DIR="$ROOT/target/fmu" cargo zigbuild --release --locked --target "$ZIG_TARGET" \
+        -p "fmu-$id" --features "fmu-$id/export"
+    local stage="target/fmu-stage/$id"
+    rm -rf "$stage"
+    mkdir -p "$stage/binaries/linux64" "$stage/documentation" "$stage/resources"
+    cp "fmu-$id/modelDescription.xml" "$stage/modelDescription.xml"
+    cp "target/fmu/$ZIG_TRIPLE/release/lib$id.so" "$stage/binaries/linux64/$id.so"
+    cp "fmu-$id/variables.md" "$stage/documentation/variables.md"
+    cargo run --release --locked -q -p "fmu-$id" --example "$id-artefacts" -- \
+        --documentation "$stage/documentation" >/dev/null
+    cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
+    "$PY" - "$ROOT" "$stage/resources" <<'PYEOF'
+import os, re, shutil, sys
+root, res = sys.argv[1], sys.argv[2]
+ssd = open(os.path.join(root, "ssp", "SystemStructure.ssd"), encoding="utf-8").read()
+def component(m):
+    name, source = m.group(2), m.group(4)
+    # The component's FMU as packaged in dist/ (the SSD names resources/<id>.fmu).
+    shutil.copyfile(os.path.join(root, "dist", os.path.basename(source)),
+                    os.path.join(res, name + ".fmu"))
+    return m.group(1) + m.group(3) + name + ".fmu" + m.group(5)
+ssd, n = re.subn(r'(<ssd:Component name="([^"]+)"[^>]*?)(source=")([^"]+)(")', component, ssd)
+assert n >= 1, "no component in ssp/SystemStructure.ssd"
+# Parameter sets beside the SSD: resources/<x>.ssv becomes <x>.ssv.
+ssd = re.sub(r'(<ssd:ParameterBinding [^>]*source=")resources/([^"]+")', r"\1\2", ssd)
+open(os.path.join(res, "SystemStructure.ssd"), "w", encoding="utf-8").write(ssd)
+for f in sorted(os.listdir(os.path.join(root, "ssp", "resources"))):
+    shutil.copyfile(os.path.join(root, "ssp", "resources", f), os.path.join(res, f))
+PYEOF
+    zip_folder "$stage" "$ROOT/dist/$id.fmu"
+    echo "packaged dist/$id.fmu"
+}
+
 # package_fixture PKG ID EXAMPLE: builds the fixture crate PKG (lib ID) with its `export`
 # feature in target/fmu (GLIBC 2.17, like the FMUs), writes its modelDescription.xml with its EXAMPLE binary
 # (fmi2cs::xml::model_description), packages dist/fixtures/ID.fmu like package() does, validates.
@@ -181,6 +229,9 @@ package_fixtures() {
 validate() {
     log "fmpy validate"
     for id in "${FMUS[@]}"; do
+        "$VENV/bin/fmpy" validate "dist/$id.fmu"
+    done
+    for id in "${SYSTEMS[@]}"; do
         "$VENV/bin/fmpy" validate "dist/$id.fmu"
     done
     log "SSP schema validation (fmpy.ssp.ssd.read_ssd)"
@@ -235,6 +286,10 @@ run_tests() {
     log "cargo clippy"
     cargo clippy --release --locked --workspace --all-targets -- -D warnings
     fmu_cargo clippy --all-targets -- -D warnings
+    for id in "${SYSTEMS[@]}"; do
+        CARGO_TARGET_DIR="$ROOT/target/fmu" cargo clippy --release --locked -p "fmu-$id" \
+            --features "fmu-$id/export" --all-targets -- -D warnings
+    done
     log "cargo test"
     cargo test --release --locked --workspace
     log "fmpy tests (pytest)"
@@ -245,6 +300,7 @@ install_prerequisites
 build
 package
 package_ssp
+for id in "${SYSTEMS[@]}"; do package_system "$id"; done
 package_fixtures
 validate
 references

@@ -124,7 +124,7 @@ fn run_on<'p>(
     sink: &mut Sink,
     instantiate: &mut Instantiate<'_, 'p>,
 ) -> Result<(), Error> {
-    let units = set_up(plan, overrides, &grid, instantiate)?;
+    let units = set_up(plan, overrides, grid.start, Some(grid.stop), instantiate)?;
     let mut system = Coupled::new(plan, units, settings);
     system.initialize(grid.start)?;
     sink(grid.start, &system.curr)?;
@@ -215,13 +215,14 @@ impl Grid {
 fn set_up<'p>(
     plan: &'p Plan,
     overrides: &Overrides,
-    grid: &Grid,
+    start: f64,
+    stop: Option<f64>,
     instantiate: &mut Instantiate<'_, 'p>,
 ) -> Result<Vec<Box<dyn Unit + 'p>>, Error> {
     let mut units = Vec::with_capacity(plan.fmus.len());
     for (i, bindings) in plan.parameters.iter().enumerate() {
         let mut unit = instantiate(i)?;
-        unit.setup_experiment(grid.start, Some(grid.stop))?;
+        unit.setup_experiment(start, stop)?;
         for (name, value) in bindings {
             let v = plan.fmus[i].var(name).expect("a checked binding");
             set_value(unit.as_mut(), v, value)?;
@@ -243,6 +244,117 @@ fn set_value(unit: &mut dyn Unit, v: &VarInfo, value: &Value) -> Result<(), Erro
         Value::Real(x) => unit.set_real(&[v.vr], &[*x]),
         Value::Integer(x) => unit.set_integer(&[v.vr], &[*x]),
         Value::Boolean(x) => unit.set_boolean(&[v.vr], &[*x as i32]),
+    }
+}
+
+/// The algorithm one communication step at a time, for a caller that owns the time loop (an
+/// FMU that holds the system, `fmu-crash`): the same set-up, initialization and steps as
+/// [`run_units`], driven from outside. Stepping from `t_k = start + k·h` with `h` gives what
+/// [`run`] gives at the same points.
+pub struct System<'p> {
+    coupled: Coupled<'p>,
+}
+
+/// What [`System::save`] keeps: each unit's state and the outputs the system exchanges.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SavedSystem {
+    pub units: Vec<Vec<u8>>,
+    pub prev: Vec<f64>,
+    pub curr: Vec<f64>,
+}
+
+impl<'p> System<'p> {
+    /// Instantiates the units, sets the experiment (`start`, `stop` if known), the SSD's
+    /// bindings and `overrides`, and enters initialization mode. `settings.stop` is not used.
+    pub fn new(
+        plan: &'p Plan,
+        overrides: &Overrides,
+        settings: Settings,
+        stop: Option<f64>,
+        instantiate: &mut Instantiate<'_, 'p>,
+    ) -> Result<System<'p>, Error> {
+        if !(settings.step > 0.0 && settings.step.is_finite()) {
+            return Err(Error::new(format!(
+                "communication step = {} must be > 0",
+                settings.step
+            )));
+        }
+        let units = set_up(plan, overrides, settings.start, stop, instantiate)?;
+        Ok(System {
+            coupled: Coupled::new(plan, units, &settings),
+        })
+    }
+
+    /// [`System::new`] with the plan's FMUs through the C ABI.
+    pub fn of_plan(
+        plan: &'p Plan,
+        overrides: &Overrides,
+        settings: Settings,
+        stop: Option<f64>,
+    ) -> Result<System<'p>, Error> {
+        Self::new(plan, overrides, settings, stop, &mut |i| {
+            Ok(Box::new(Instance::new(
+                &plan.fmus[i],
+                &plan.names[i],
+                false,
+            )?))
+        })
+    }
+
+    /// Propagates the initial values and leaves initialization mode (as [`run`] does).
+    pub fn initialize(&mut self, start: f64) -> Result<(), Error> {
+        self.coupled.initialize(start)
+    }
+
+    /// One communication step from `t` of length `h`.
+    pub fn step(&mut self, t: f64, h: f64) -> Result<(), Error> {
+        self.coupled.step(t, h)
+    }
+
+    /// Every output, newest values, in [`Plan::columns`] order.
+    pub fn outputs(&self) -> &[f64] {
+        &self.coupled.curr
+    }
+
+    /// `fmi2Terminate` on every unit.
+    pub fn terminate(&mut self) -> Result<(), Error> {
+        self.coupled.terminate()
+    }
+
+    /// Every unit's state and the exchanged outputs, to go back to with [`System::restore`].
+    pub fn save(&mut self) -> Result<SavedSystem, Error> {
+        let mut units = Vec::with_capacity(self.coupled.units.len());
+        for (u, name) in self.coupled.units.iter_mut().zip(&self.coupled.plan.names) {
+            units.push(
+                u.save_state()
+                    .map_err(|e| Error::new(format!("{name}: {e}")))?,
+            );
+        }
+        Ok(SavedSystem {
+            units,
+            prev: self.coupled.prev.clone(),
+            curr: self.coupled.curr.clone(),
+        })
+    }
+
+    /// Goes back to a state [`System::save`] gave (of a system of the same plan).
+    pub fn restore(&mut self, saved: &SavedSystem) -> Result<(), Error> {
+        let c = &mut self.coupled;
+        if saved.units.len() != c.units.len()
+            || saved.prev.len() != c.prev.len()
+            || saved.curr.len() != c.curr.len()
+        {
+            return Err(Error::new(
+                "the saved state is of another system (its sizes differ)",
+            ));
+        }
+        for ((u, s), name) in c.units.iter_mut().zip(&saved.units).zip(&c.plan.names) {
+            u.restore_state(s)
+                .map_err(|e| Error::new(format!("{name}: {e}")))?;
+        }
+        c.prev.copy_from_slice(&saved.prev);
+        c.curr.copy_from_slice(&saved.curr);
+        Ok(())
     }
 }
 

@@ -47,6 +47,15 @@ pub trait Unit {
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error>;
     /// `fmi2Terminate`.
     fn terminate(&mut self) -> Result<(), Error>;
+    /// The unit's state as bytes (`fmi2GetFMUstate` and `fmi2SerializeFMUstate`), for a master
+    /// that goes back in time ([`crate::cosim::System::save`]); a unit that cannot says so.
+    fn save_state(&mut self) -> Result<Vec<u8>, Error> {
+        Err(Error::new("this unit cannot save its state"))
+    }
+    /// Sets the state [`Unit::save_state`] gave.
+    fn restore_state(&mut self, _state: &[u8]) -> Result<(), Error> {
+        Err(Error::new("this unit cannot restore a state"))
+    }
 }
 
 /// The [`Unit`] methods that a wrapper passes on one to one, written once: each expands to
@@ -112,6 +121,12 @@ impl Unit for Instance<'_> {
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
         Instance::do_step(self, t, h)
+    }
+    fn save_state(&mut self) -> Result<Vec<u8>, Error> {
+        Instance::save_state(self)
+    }
+    fn restore_state(&mut self, state: &[u8]) -> Result<(), Error> {
+        Instance::restore_state(self, state)
     }
     unit_calls!(instance_call);
 }

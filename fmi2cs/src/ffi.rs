@@ -80,6 +80,7 @@ fn with_instance<M: Model>(
         }));
         return fmi2Status::fmi2Fatal;
     }
+    let _context = crate::context::enter(inst.context(c as usize));
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
         Ok(status) => status,
         Err(payload) => {
@@ -165,7 +166,7 @@ pub unsafe fn instantiate<M: Model>(
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     guid: fmi2String,
-    _resource_location: fmi2String,
+    resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
@@ -201,6 +202,7 @@ pub unsafe fn instantiate<M: Model>(
             }
         }
         let mut inst = Box::new(inst);
+        inst.set_resource_location(c_str(resource_location));
         inst.panic_in = std::env::var("FMI2CS_TEST_PANIC").ok();
         let ptr = Box::into_raw(inst) as fmi2Component;
         registry()

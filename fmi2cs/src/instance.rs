@@ -156,6 +156,10 @@ pub struct Instance<M: Model> {
     pub(crate) snap: Snapshot<M>,
     /// Test hook: the name of an FMI function in which the model shall panic on purpose.
     pub(crate) panic_in: Option<String>,
+    /// The `fmuResourceLocation` of `fmi2Instantiate` ([`crate::context::resource_location`]).
+    resource_location: Option<CString>,
+    /// What the model keeps with the instance ([`crate::context::with_slot`]).
+    slot: std::sync::Arc<crate::context::Slot>,
 }
 
 // The raw environment pointer belongs to the master; the instance itself may move across threads
@@ -181,6 +185,30 @@ impl<M: Model> Instance<M> {
             categories: [true, true, true, logging_on],
             snap: Self::fresh(),
             panic_in: None,
+            resource_location: None,
+            slot: Default::default(),
+        }
+    }
+
+    /// Keeps the `fmuResourceLocation` given to `fmi2Instantiate`.
+    pub fn set_resource_location(&mut self, location: Option<&str>) {
+        self.resource_location = location.and_then(|l| CString::new(l).ok());
+    }
+
+    /// The context the model sees during a call of this instance ([`crate::context`]).
+    pub(crate) fn context(&self, id: usize) -> crate::context::Context {
+        crate::context::Context {
+            id,
+            name: self.name.as_ptr(),
+            logger: self.logger,
+            env: self.env,
+            categories: self.categories,
+            resource_location: self
+                .resource_location
+                .as_ref()
+                .map_or(std::ptr::null(), |l| l.as_ptr()),
+            stop_time: self.snap.stop_time,
+            slot: std::sync::Arc::as_ptr(&self.slot),
         }
     }
 
@@ -224,23 +252,15 @@ impl<M: Model> Instance<M> {
     /// Sends a message to the master's logger (if any). The message is passed pre-formatted with
     /// `%` escaped, since the logger is printf-like.
     pub fn log(&self, status: fmi2Status, category: usize, message: &str) {
-        let Some(logger) = self.logger else { return };
-        if !self.categories[category] {
-            return;
-        }
-        let cat = CString::new(LOG_CATEGORIES[category].0).unwrap_or_default();
-        let msg = CString::new(message.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
-        // SAFETY: the logger was given by the master for this purpose; all strings are valid and
-        // NUL-terminated for the duration of the call.
-        unsafe {
-            logger(
-                self.env,
-                self.name.as_ptr(),
-                status,
-                cat.as_ptr(),
-                msg.as_ptr(),
-            )
-        };
+        crate::context::log_to(
+            self.logger,
+            self.env,
+            self.name.as_ptr(),
+            &self.categories,
+            status,
+            category,
+            message,
+        );
     }
 
     /// Logs an error and returns `fmi2Error` as the refusal.

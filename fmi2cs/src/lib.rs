@@ -12,6 +12,7 @@
 // The derive's generated code names `::fmi2cs`, which must resolve inside this crate too.
 extern crate self as fmi2cs;
 
+pub mod context;
 pub mod declare;
 pub mod ffi;
 pub mod instance;

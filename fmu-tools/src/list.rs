@@ -10,6 +10,11 @@ use std::path::Path;
 /// The list's file name, at the workspace root.
 pub const FILE: &str = "fmus.txt";
 
+/// The list of the FMUs that hold a system of the FMUs of [`FILE`] (crash.fmu), same format:
+/// each is the crate `fmu-<id>/` too, but built in a cargo run of its own and packaged after the
+/// FMUs it holds (build.sh), so it is not in the generic loop of [`FILE`].
+pub const SYSTEMS_FILE: &str = "systems.txt";
+
 /// Names an FMU's library cannot have: Rust keywords (strict and reserved, every edition) and the
 /// toolchain's own crates.
 const RESERVED: &[&str] = &[
@@ -100,15 +105,19 @@ pub fn check_id(id: &str) -> Result<(), String> {
 
 /// The FMU names of a list's text, in order.
 pub fn parse(text: &str) -> Result<Vec<String>, String> {
+    parse_list(text, FILE)
+}
+
+fn parse_list(text: &str, file: &str) -> Result<Vec<String>, String> {
     let mut ids: Vec<String> = Vec::new();
     for (i, line) in text.lines().enumerate() {
         let id = line.split('#').next().unwrap_or_default().trim();
         if id.is_empty() {
             continue;
         }
-        check_id(id).map_err(|e| format!("{FILE} line {}: {e}", i + 1))?;
+        check_id(id).map_err(|e| format!("{file} line {}: {e}", i + 1))?;
         if ids.iter().any(|x| x == id) {
-            return Err(format!("{FILE} line {}: \"{id}\" is listed twice", i + 1));
+            return Err(format!("{file} line {}: \"{id}\" is listed twice", i + 1));
         }
         ids.push(id.to_string());
     }
@@ -120,4 +129,14 @@ pub fn read(root: &Path) -> Result<Vec<String>, String> {
     let path = root.join(FILE);
     let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     parse(&text).map_err(|e| format!("{}: {e}", root.display()))
+}
+
+/// The system FMUs listed in `<root>/systems.txt` (none if the file does not exist).
+pub fn read_systems(root: &Path) -> Result<Vec<String>, String> {
+    let path = root.join(SYSTEMS_FILE);
+    if !path.exists() {
+        return Ok(Vec::new());
+    }
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    parse_list(&text, SYSTEMS_FILE).map_err(|e| format!("{}: {e}", root.display()))
 }

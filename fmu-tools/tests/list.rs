@@ -37,12 +37,14 @@ fn bad_and_repeated_names_are_refused_with_their_line() {
     assert!(list::check_id(&"x".repeat(list::MAX_LEN + 1)).is_err());
 }
 
-/// Every listed FMU has its crate folder `fmu-<id>/`, whose library is `<id>`; every folder
-/// `fmu-*/` with a Cargo.toml (the workspace takes them all as members) but fmu-tools is listed.
+/// Every listed FMU (of fmus.txt or systems.txt) has its crate folder `fmu-<id>/`, whose library
+/// is `<id>`; every folder `fmu-*/` with a Cargo.toml (the workspace takes them all as members)
+/// but fmu-tools is listed.
 #[test]
 fn the_list_names_exactly_the_fmu_crates() {
-    let ids = list::read(root()).unwrap();
+    let mut ids = list::read(root()).unwrap();
     assert!(ids.len() >= 3, "{ids:?}");
+    ids.extend(list::read_systems(root()).unwrap());
     for id in &ids {
         let manifest = root().join(format!("fmu-{id}/Cargo.toml"));
         let text = std::fs::read_to_string(&manifest)
@@ -59,8 +61,9 @@ fn the_list_names_exactly_the_fmu_crates() {
             if id != "tools" && root().join(&name).join("Cargo.toml").is_file() {
                 assert!(
                     ids.iter().any(|x| x == id),
-                    "{name}/ is a workspace member but \"{id}\" is not in {}",
-                    list::FILE
+                    "{name}/ is a workspace member but \"{id}\" is not in {} or {}",
+                    list::FILE,
+                    list::SYSTEMS_FILE
                 );
             }
         }
