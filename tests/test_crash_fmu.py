@@ -314,22 +314,33 @@ def fmi_sim() -> Path:
     return exe
 
 
-def test_fmi_sim_runs_crash_fmu(crash_fmu, validation_ref, tmp_path):
+def read_fmi_sim_csv(path: Path) -> dict[str, np.ndarray]:
+    """fmi-sim's CSV: a header of names, values as Rust prints them (Booleans as true/false)."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], rows[1:]
+    conv = {"true": 1.0, "false": 0.0}
+    return {name.strip('"'): np.array([conv.get(r[i], None) if r[i] in conv else float(r[i]) for r in data])
+            for i, name in enumerate(header)}
+
+
+def test_fmi_sim_runs_the_validation_run_bit_identical_to_crashsim(crash_fmu, validation_ref, tmp_path):
     exe = fmi_sim()
+    ref, _ = validation_ref
     out = tmp_path / "out.csv"
-    # fmi-sim sets no start values of its own: the FMU's defaults (v0 = 15 m/s, the barrier
-    # 1 km away) are a run of free rolling; the first 0.4 s are compared with crashsim's.
-    r = subprocess.run(
-        [str(exe), "--model", str(crash_fmu), "-o", str(out), "co-simulation",
-         "--stop-time", "0.4", "--output-interval", "0.001"],
-        capture_output=True, text=True, timeout=600,
-    )
-    assert r.returncode == 0, r.stderr + r.stdout
-    got = read_csv(out)
-    t = got.get("time")
-    assert t is not None and len(t) >= 400, list(got)[:5]
-    assert abs(t[-1] - 0.4) < 1e-9
-    v = got['vehicle.v'] if 'vehicle.v' in got else got['"vehicle.v"']
-    # Free rolling from 15 m/s on a flat road: the car keeps (almost) its speed.
-    assert abs(v[0] - 15.0) < 1e-9 and 14.5 < v[-1] <= 15.0
-    print(f"\nfmi-sim: {len(t)} rows, vehicle.v {v[0]} -> {v[-1]} m/s")
+    cmd = [str(exe), "--model", str(crash_fmu), "-o", str(out), "co-simulation",
+           "--init-values", "controller.case=1", "--init-values", "vehicle.v0=16.1",
+           "--init-values", "vehicle.barrier_distance=0", "--step", "0.001", "-f", "0.4", "-n", "0"]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env={**os.environ, "RUST_BACKTRACE": "0"})
+    assert r.returncode == 0, r.stderr[-3000:] + r.stdout[-3000:]
+    got = read_fmi_sim_csv(out)
+    # fmi-sim adds up its time (t += step, so 0.009000000000000001): the inner grid of crash.fmu
+    # is crashsim's all the same.
+    t = got["time"]
+    assert len(t) == 401 and abs(t[-1] - 0.4) < 1e-12, (len(t), t[-1])
+    np.testing.assert_allclose(t, ref["time"], rtol=0, atol=1e-12)
+    names = outputs_of(crash_fmu)
+    for name in names:
+        bad = np.nonzero(got[name] != ref[name])[0]
+        assert bad.size == 0, f"{name}: first difference at t = {t[bad[0]]}: {got[name][bad[0]]!r} != {ref[name][bad[0]]!r}"
+    print(f"\nfmi-sim: {len(names)} outputs x {len(t)} points bit-identical to crashsim")

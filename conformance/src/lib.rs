@@ -69,7 +69,7 @@ pub fn status_name(s: i32) -> &'static str {
     }
 }
 
-// `FMU_IDS` (the FMUs of `fmus.txt`) and the `per_fmu!` test macro, written by build.rs.
+// `FMU_IDS` (the FMUs of `fmus.txt` and `systems.txt`) and the `per_fmu!` test macro, written by build.rs.
 include!(concat!(env!("OUT_DIR"), "/fmus.rs"));
 
 // ---- the C ABI as seen by an importer --------------------------------------------------------
@@ -613,6 +613,19 @@ pub fn exclusive<R>(f: impl FnOnce() -> R) -> R {
     f()
 }
 
+/// The `fmuResourceLocation` an instance of FMU `id` gets: the `resources/` folder build.sh staged
+/// for it (`target/fmu-stage/<id>/resources/`, where a system FMU such as crash.fmu finds the
+/// FMUs it holds), else `dist/` (the FMUs of `fmus.txt` read nothing from it).
+pub fn resource_location(id: &str) -> String {
+    let staged = workspace_root().join(format!("target/fmu-stage/{id}/resources"));
+    let dir = if staged.is_dir() {
+        staged
+    } else {
+        workspace_root().join("dist")
+    };
+    format!("file://{}/", dir.display())
+}
+
 /// How to call `fmi2Instantiate`.
 #[derive(Clone, Debug)]
 pub struct InstantiateArgs {
@@ -633,10 +646,7 @@ impl InstantiateArgs {
             name: Some(name.as_bytes().to_vec()),
             fmu_type: CO_SIMULATION,
             guid: Some(fmu.md.guid.clone()),
-            resource_location: Some(format!(
-                "file://{}/",
-                workspace_root().join("dist").display()
-            )),
+            resource_location: Some(resource_location(fmu.id)),
             with_callbacks: true,
             with_logger: true,
             logging_on: false,

@@ -233,8 +233,8 @@ fn default_experiment_fixed_step_run() {
     }
 }
 
-/// fmi2Reset goes back to Instantiated with the start values: a parameter and an input changed
-/// before are at their start values again, the time is the start time again, and the first
+/// fmi2Reset goes back to Instantiated with the start values: a parameter and an input (if the
+/// FMU has one: crash.fmu has none) changed before are at their start values again, the time is the start time again, and the first
 /// step afterwards gives the outputs of a fresh instance's first step, bit for bit.
 fn reset_restores_start_values(id: &str) {
     let fmu = fmu(id);
@@ -248,10 +248,14 @@ fn reset_restores_start_values(id: &str) {
         })
         .unwrap_or_else(|| panic!("{id}: no Real parameter with its start inside its range"));
     let (start, changed) = (p.start.unwrap(), 0.5 * (p.start.unwrap() + p.max.unwrap()));
-    let u = md.inputs(VarType::Real).next().unwrap();
-    let u0 = u.start.unwrap_or(0.0);
-    let u1 = (u0 + 0.25).clamp(u.min.unwrap_or(f64::MIN), u.max.unwrap_or(f64::MAX));
-    assert_ne!(u1, u0);
+    let u = md.inputs(VarType::Real).next();
+    let u0 = u.map_or(0.0, |u| u.start.unwrap_or(0.0));
+    let u1 = u.map_or(0.0, |u| {
+        (u0 + 0.25).clamp(u.min.unwrap_or(f64::MIN), u.max.unwrap_or(f64::MAX))
+    });
+    if u.is_some() {
+        assert_ne!(u1, u0);
+    }
     let mut inst = Inst::new(fmu, "reset");
     assert_eq!(inst.setup(None), OK);
     assert_eq!(inst.enter_init(), OK);
@@ -263,7 +267,9 @@ fn reset_restores_start_values(id: &str) {
     );
     assert_eq!(inst.exit_init(), OK, "{}", inst.log.text());
     assert_eq!(inst.get_real(&[p.vr]), (OK, vec![changed]));
-    assert_eq!(inst.set_real(&[u.vr], &[u1]), OK);
+    if let Some(u) = u {
+        assert_eq!(inst.set_real(&[u.vr], &[u1]), OK);
+    }
     for _ in 0..5 {
         inst.step_ok(h);
     }
@@ -279,12 +285,16 @@ fn reset_restores_start_values(id: &str) {
     inst.log.clear();
     assert_eq!(inst.setup(None), OK);
     assert_eq!(inst.enter_init(), OK);
+    let (vrs, values) = match u {
+        Some(u) => (vec![p.vr, u.vr], vec![start, u0]),
+        None => (vec![p.vr], vec![start]),
+    };
     assert_eq!(
-        inst.get_real(&[p.vr, u.vr]),
-        (OK, vec![start, u0]),
+        inst.get_real(&vrs),
+        (OK, values),
         "{id}: {} and {}",
         p.name,
-        u.name
+        u.map_or("(no input)", |u| &u.name[..])
     );
     assert_eq!(inst.exit_init(), OK, "{}", inst.log.text());
     let st = inst.do_step(5.0 * h, h);

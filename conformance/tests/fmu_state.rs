@@ -174,7 +174,9 @@ fn bad_serialized_buffers_are_refused_without_reading_out_of_bounds() {
         let fmu = fmu(id);
         let inst = reach(fmu, "victim", Reach::StepComplete);
         let good = &serialized[i];
-        let g = Guarded::new(good.len().max(4096) + 1);
+        // Room for every FMU's buffer (they are placed against the guard page below).
+        let largest = serialized.iter().map(Vec::len).max().unwrap_or(0);
+        let g = Guarded::new(good.len().max(largest).max(4096) + 1);
         // The good buffer at the guard page works.
         let (st, mut s) = deserialize_guarded(&inst, &g, good);
         assert_eq!(st, OK, "{}", inst.log.text());
@@ -503,7 +505,8 @@ fn forged_states(id: &str) {
             inst.t = src.t;
             let t = inst.t;
             let y = fmu.md.outputs().next().unwrap();
-            let u = fmu.md.inputs(VarType::Real).next().unwrap();
+            // A closed system (crash.fmu) has no input: an output stands in.
+            let u = fmu.md.inputs(VarType::Real).next().unwrap_or(y);
             let calls = [
                 ("fmi2GetReal", inst.read_bits(y).0),
                 (

@@ -220,7 +220,10 @@ fn null_arrays_with_nonzero_counts_are_refused_for_every_array_argument() {
         inst.init();
         let f = &fmu.f;
         let c = inst.c;
-        let vr = [fmu.md.inputs(VarType::Real).next().unwrap().vr];
+        let Some(u) = fmu.md.inputs(VarType::Real).next() else {
+            return eprintln!("{}: no Real input (a closed system): skipped", fmu.id);
+        };
+        let vr = [u.vr];
         let mut d = [0.0f64; 2];
         let mut iv = [0i32; 2];
         let mut pv: [*const c_char; 2] = [null(); 2];
@@ -432,7 +435,10 @@ fn unknown_value_references_are_refused_and_change_nothing() {
         let mut inst = Inst::new(fmu, "unknown_vr");
         inst.init();
         let end = fmu.md.vr_end();
-        let u = fmu.md.inputs(VarType::Real).next().unwrap().clone();
+        let Some(u) = fmu.md.inputs(VarType::Real).next() else {
+            return eprintln!("{}: no Real input (a closed system): skipped", fmu.id);
+        };
+        let u = u.clone();
         let before = inst.fingerprint();
         for bad in [end, end + 7, u32::MAX] {
             let msg = format!(
@@ -531,7 +537,11 @@ fn non_finite_values_are_refused_for_every_input_and_parameter() {
                 let shown = shown(x);
                 let msg = format!("fmi2SetReal: {} = {shown} is not a finite number", v.name);
                 let r = expect_refused(&inst, st, ERROR, &[&msg]);
-                if v.vr == fmu.md.inputs(VarType::Real).next().unwrap().vr
+                if fmu
+                    .md
+                    .inputs(VarType::Real)
+                    .next()
+                    .is_some_and(|u| u.vr == v.vr)
                     || v.is_parameter()
                         && v.name
                             == fmu
@@ -559,7 +569,9 @@ fn non_finite_values_are_refused_for_every_input_and_parameter() {
         w.steps(3);
         assert_eq!(inst.exit_init(), OK, "{}", inst.log.text());
         // After initialization (StepComplete) too, and the stored value stays.
-        let u = fmu.md.inputs(VarType::Real).next().unwrap();
+        let Some(u) = fmu.md.inputs(VarType::Real).next() else {
+            return eprintln!("{}: no Real input (a closed system): skipped", fmu.id);
+        };
         let before = inst.fingerprint();
         for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             let st = inst.set_real(&[u.vr], &[x]);
@@ -628,8 +640,9 @@ fn out_of_range_parameters_are_refused_at_exit_initialization() {
                 "{}",
                 inst.log.text()
             );
-            let u = fmu.md.inputs(VarType::Real).next().unwrap();
-            assert_eq!(inst.read_bits(u).0, OK, "{}", inst.log.text());
+            if let Some(u) = fmu.md.inputs(VarType::Real).next() {
+                assert_eq!(inst.read_bits(u).0, OK, "{}", inst.log.text());
+            }
             let range = format!(
                 "[{}, {}]",
                 p.min.map_or("-inf".to_string(), |x| format!("{x}")),
@@ -722,7 +735,11 @@ fn instantiate_refusals_and_accepted_resource_locations() {
             assert!(Inst::try_new(fmu, &quiet).is_err());
             w.step();
         }
-        // Resources are not used: any location, or none, is accepted.
+        // Resources are not used: any location, or none, is accepted (a system FMU needs its
+        // resources/: tests/test_crash_fmu.py covers its refusal).
+        if SYSTEM_IDS.contains(&fmu.id) {
+            return;
+        }
         for (what, loc) in [
             ("NULL resourceLocation", None),
             (
@@ -846,7 +863,10 @@ fn bad_steps_are_refused_and_time_does_not_move() {
 fn calls_after_terminate_error_and_fatal() {
     with_witness(12, |fmu, w| {
         let h = fmu.md.step_size;
-        let u = fmu.md.inputs(VarType::Real).next().unwrap().vr;
+        let Some(u) = fmu.md.inputs(VarType::Real).next() else {
+            return eprintln!("{}: no Real input (a closed system): skipped", fmu.id);
+        };
+        let u = u.vr;
         let y = fmu
             .md
             .first(|v| v.is_output() && v.ty == VarType::Real)
@@ -1245,7 +1265,10 @@ fn without_callbacks(id: &str) {
                 panic!("{}: with {what}: fmi2Instantiate refused: {l:?}", fmu.id)
             });
             let h = fmu.md.step_size;
-            let u = fmu.md.inputs(VarType::Real).next().unwrap().vr;
+            let Some(u) = fmu.md.inputs(VarType::Real).next() else {
+                return eprintln!("{}: no Real input (a closed system): skipped", fmu.id);
+            };
+            let u = u.vr;
             let end = fmu.md.vr_end();
             assert_eq!(inst.do_step(0.0, h), ERROR, "{what}: wrong state");
             inst.init();
@@ -1280,7 +1303,10 @@ per_fmu!(without_callbacks);
 fn panic_becomes_fatal(id: &str) {
     witnessed(id, 8, |fmu, w| {
         let h = fmu.md.step_size;
-        let u = fmu.md.inputs(VarType::Real).next().unwrap().vr;
+        let Some(u) = fmu.md.inputs(VarType::Real).next() else {
+            return eprintln!("{}: no Real input (a closed system): skipped", fmu.id);
+        };
+        let u = u.vr;
         let y = fmu.md.outputs().next().unwrap();
         for function in ["fmi2DoStep", "fmi2ExitInitializationMode"] {
             let mut inst = Inst::with_panic(fmu, "doomed", function);
@@ -1362,6 +1388,11 @@ impl Drop for UnsetPanicHook {
 
 /// The panic hook is read at fmi2Instantiate: setting it afterwards does not affect the instance.
 fn panic_hook_read_at_instantiate(id: &str) {
+    // A system FMU instantiates the FMUs it holds at its initialization, and they read the hook
+    // then (they are FMUs of fmus.txt, whose own test is this one).
+    if SYSTEM_IDS.contains(&id) {
+        return eprintln!("{id}: its inner FMUs read the hook when they are instantiated: skipped");
+    }
     let fmu = fmu(id);
     let mut inst = Inst::new(fmu, "late_hook");
     // Under `exclusive`: no other thread instantiates while the variable is set.
@@ -1386,7 +1417,9 @@ fn unsupported_and_tracing(id: &str) {
         let mut inst = Inst::new(fmu, "unsupported");
         inst.init();
         let f = &fmu.f;
-        let u = fmu.md.inputs(VarType::Real).next().unwrap();
+        let Some(u) = fmu.md.inputs(VarType::Real).next() else {
+            return eprintln!("{}: no Real input (a closed system): skipped", fmu.id);
+        };
         let y = fmu
             .md
             .first(|v| v.is_output() && v.ty == VarType::Real)

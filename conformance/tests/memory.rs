@@ -46,12 +46,15 @@ fn measure(id: &str, warmup: usize, cycles: usize, steps: usize) -> i64 {
 }
 
 /// Warm-up cycles, measured cycles and steps per cycle for FMU `id`: abs, the cheapest, gets
-/// 10,000 cycles of 5 steps; every other FMU 1,000 cycles of 2 steps.
+/// 10,000 cycles of 5 steps; crash, whose initialization unpacks and loads three FMUs (about
+/// 0.05 s), 20 warm-up and 300 measured cycles of 2 steps (an inner FMU left loaded each cycle,
+/// its library mapped again from a new folder, would pass the tolerance many times over); every
+/// other FMU 1,000 cycles of 2 steps.
 fn plan(id: &str) -> (usize, usize, usize) {
-    if id == "abs" {
-        (500, 10_000, 5)
-    } else {
-        (100, 1_000, 2)
+    match id {
+        "abs" => (500, 10_000, 5),
+        "crash" => (20, 300, 2),
+        _ => (100, 1_000, 2),
     }
 }
 

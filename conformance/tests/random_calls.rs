@@ -10,7 +10,8 @@
 //! - a reference instance of the same FMU, stepped after every call, stays bit-identical to an
 //!   undisturbed run and logs nothing.
 //!
-//! By default 200 cases per FMU with a fixed seed (a few seconds in `cargo test`). Set
+//! By default 200 cases per FMU (20 for a system FMU, crash.fmu) with a fixed seed (a few seconds
+//! in `cargo test`). Set
 //! `CONFORMANCE_FUZZ_SECONDS=60` to keep generating cases with fresh random seeds for that long
 //! per FMU. Step sizes are capped at 0.01 s: a finite step of 1e300 s is a legitimate (endless)
 //! computation, not a robustness bug.
@@ -448,9 +449,12 @@ fn random_call_sequences(id: &str) {
     let mut cases = 0u64;
     let mut calls = std::sync::atomic::AtomicUsize::new(0);
     let mut round = 0u64;
+    // A system FMU's initialization loads the FMUs it holds, and with random parameters it may
+    // run the initial-speed search (seconds): 20 cases a round instead of 200.
+    let per_round: u32 = if SYSTEM_IDS.contains(&id) { 20 } else { 200 };
     loop {
         let config = Config {
-            cases: 200,
+            cases: per_round,
             failure_persistence: None,
             max_shrink_iters: 2000,
             ..Config::default()
@@ -471,7 +475,7 @@ fn random_call_sequences(id: &str) {
         if let Err(e) = result {
             panic!("{id}: {e}");
         }
-        cases += 200;
+        cases += u64::from(per_round);
         round += 1;
         match budget {
             Some(b) if t0.elapsed().as_secs_f64() < b => continue,

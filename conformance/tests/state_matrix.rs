@@ -222,10 +222,11 @@ fn call(inst: &mut Inst, func: &str, ctx: &mut Ctx) -> Option<i32> {
                 let mut v: [*const c_char; 0] = [];
                 (f.get_string)(c, std::ptr::null(), 0, v.as_mut_ptr())
             }
-            "fmi2SetReal" => {
-                let u = md.inputs(VarType::Real).next().expect("a Real input");
-                inst.set_real(&[u.vr], &[u.start.unwrap_or(0.0)])
-            }
+            "fmi2SetReal" => match md.inputs(VarType::Real).next() {
+                Some(u) => inst.set_real(&[u.vr], &[u.start.unwrap_or(0.0)]),
+                // A closed system (crash.fmu) has no input: an empty call.
+                None => inst.set_real(&[], &[]),
+            },
             // Only inputs are settable in every Set state (footnotes of the table); these FMUs
             // have no Integer, Boolean or String inputs, so the call is an empty one.
             "fmi2SetInteger" => {

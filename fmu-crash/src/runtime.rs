@@ -167,6 +167,38 @@ fn resource_folder() -> Result<PathBuf, String> {
     Ok(path)
 }
 
+/// The co-simulation modelIdentifier and the variables (name, causality) of the FMU at `path`,
+/// from its modelDescription.xml (without unpacking the rest).
+fn interface_of(path: &std::path::Path) -> Result<(String, Vec<(String, String)>), String> {
+    let what = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let file = std::fs::File::open(path).map_err(|e| what(&e))?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| what(&e))?;
+    let mut xml = String::new();
+    std::io::Read::read_to_string(
+        &mut zip.by_name("modelDescription.xml").map_err(|e| what(&e))?,
+        &mut xml,
+    )
+    .map_err(|e| what(&e))?;
+    let doc = roxmltree::Document::parse(&xml).map_err(|e| what(&e))?;
+    let identifier = doc
+        .descendants()
+        .find(|n| n.has_tag_name("CoSimulation"))
+        .and_then(|n| n.attribute("modelIdentifier"))
+        .unwrap_or("")
+        .to_string();
+    let vars = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("ScalarVariable"))
+        .map(|n| {
+            (
+                n.attribute("name").unwrap_or("").to_string(),
+                n.attribute("causality").unwrap_or("local").to_string(),
+            )
+        })
+        .collect();
+    Ok((identifier, vars))
+}
+
 /// A parameter value of crash.fmu as a scenario's JSON value.
 fn json_value(ty: VarType, x: f64) -> serde_json::Value {
     match ty {
@@ -258,19 +290,18 @@ impl Runtime {
                     "resources/SystemStructure.ssd has no component {name}"
                 ));
             };
-            let fmu = crashsim::fmu::Fmu::load(&c.fmu).map_err(err)?;
-            let same = fmu.model_identifier == l.model_identifiers[ci]
-                && fmu.vars.len() == l.interfaces[ci].len()
+            let (identifier, vars) = interface_of(&c.fmu)?;
+            let same = identifier == l.model_identifiers[ci]
+                && vars.len() == l.interfaces[ci].len()
                 && l.interfaces[ci].iter().all(|(n, causality)| {
-                    fmu.var(n)
-                        .is_some_and(|v| v.causality == causality.as_str())
+                    vars.iter().any(|(m, k)| m == n && k == causality.as_str())
                 });
             if !same {
                 let path = c.fmu.clone();
                 fmi2cs::context::warning(&format!(
                     "component {name}: resources/{} is not the FMU crash.fmu was built with (modelIdentifier {}): it runs under the rules of crashsim --controller (the connections' variables must exist; bindings and parameters it lacks are skipped)",
                     path.file_name().and_then(|f| f.to_str()).unwrap_or("?"),
-                    fmu.model_identifier
+                    identifier
                 ));
                 system.replace_fmu(name, &path).map_err(err)?;
                 replaced[ci] = true;
