@@ -184,17 +184,24 @@ def with_controller(crash_fmu: Path, controller: Path, out: Path) -> Path:
     return out
 
 
-def test_swapped_pi_controller_meets_the_barrier_at_55_kmh(crash_fmu, tmp_path):
+def logged_initialization(make_instance, fmu: Path, **values):
+    """Instantiates ``fmu`` with the project's capturing logger (not FMPy's ``logger=``, whose
+    proxy keeps a pointer to the callback after the run), sets ``values`` (name -> (type,
+    value)) and initializes: (status of fmi2ExitInitializationMode, the instance)."""
+    inst = make_instance(fmu, name="crash")
+    inst.instantiate()
+    assert inst.setup(0.0, 1.6) == 0
+    for name, (ty, value) in values.items():
+        assert inst.set_as(ty, [name], [value]) == 0, inst.log.text()
+    assert inst.enter_init() == 0
+    return inst.exit_init(), inst
+
+
+def test_swapped_pi_controller_meets_the_barrier_at_55_kmh(crash_fmu, tmp_path, make_instance):
     pi = require_fmu(DIST / "fixtures" / "pi_controller.fmu")
     fmu = with_controller(crash_fmu, pi, tmp_path / "crash_pi.fmu")
-    messages = []
-
-    def logger(component, instance, status, category, message):
-        messages.append(message.decode())
-
     r = simulate(fmu, 1.6, 1e-3, {
-        "controller.case": 2, "search_initial_speed": True, "impact_speed": V55, "precrash_time": 1.5},
-        logger=logger, debug_logging=False)
+        "controller.case": 2, "search_initial_speed": True, "impact_speed": V55, "precrash_time": 1.5})
     k = int(np.argmin(np.abs(r["time"] - 1.5)))
     assert abs(r["time"][k] - 1.5) < 1e-9
     v_impact = r["vehicle.v"][k]
@@ -202,41 +209,34 @@ def test_swapped_pi_controller_meets_the_barrier_at_55_kmh(crash_fmu, tmp_path):
     assert abs(v_impact - V55) <= 0.01
     # The car touches the barrier there: the rail tips have just reached it.
     assert r["vehicle.crush"][k] <= 1e-3 and r["vehicle.crush"][-1] > 0.0
-    text = "\n".join(messages)
-    assert "resources/controller.fmu is not the FMU crash.fmu was built with (modelIdentifier pi_controller)" in text, text
     # crash.fmu reports 0 for what the PI controller does not output, and says so.
-    assert "controller.slip_estimate_front: the component's FMU has no such output" in text, text
     assert np.all(r["controller.slip_estimate_front"] == 0.0)
+    st, inst = logged_initialization(make_instance, fmu, **{"controller.case": ("Integer", 2)})
+    assert st == 0, inst.log.text()
+    assert inst.log.find("resources/controller.fmu is not the FMU crash.fmu was built with (modelIdentifier pi_controller)",
+                         status=1), inst.log.text()
+    assert inst.log.find("controller.slip_estimate_front: the component's FMU has no such output", status=1), \
+        inst.log.text()
 
 
-def test_a_controller_without_a_contract_output_is_refused(crash_fmu, tmp_path):
+def test_a_controller_without_a_contract_output_is_refused(crash_fmu, tmp_path, make_instance):
     broken = require_fmu(DIST / "fixtures" / "pi_controller_broken.fmu")
     fmu = with_controller(crash_fmu, broken, tmp_path / "crash_broken.fmu")
-    messages = []
-
-    def logger(component, instance, status, category, message):
-        messages.append(message.decode())
-
-    with pytest.raises(Exception):
-        simulate(fmu, 0.1, 1e-3, {}, logger=logger)
-    assert any("suspension_force_rear" in m for m in messages), messages
+    st, inst = logged_initialization(make_instance, fmu)
+    assert st == 3, inst.log.text()
+    assert inst.log.find("fmi2ExitInitializationMode", "suspension_force_rear", status=3), inst.log.text()
 
 
-def test_an_inner_fmus_refusal_reaches_the_outer_logger_naming_the_component(crash_fmu):
-    messages = []
-
-    def logger(component, instance, status, category, message):
-        messages.append((instance.decode(), status, message.decode()))
-
+def test_an_inner_fmus_refusal_reaches_the_outer_logger_naming_the_component(crash_fmu, make_instance):
     # Both within their ranges, but the vehicle refuses a fade longer than the stroke.
-    with pytest.raises(Exception):
-        simulate(crash_fmu, 0.1, 1e-3, {"vehicle.actuator_stroke": 0.01, "vehicle.actuator_fade": 0.02},
-                 logger=logger)
-    inner = [m for (_, st, m) in messages if m.startswith("vehicle: ") and "actuator_fade = 0.02" in m]
-    assert inner and all(st == 3 for (_, st, m) in messages if m in inner), messages
+    st, inst = logged_initialization(make_instance, crash_fmu, **{
+        "vehicle.actuator_stroke": ("Real", 0.01), "vehicle.actuator_fade": ("Real", 0.02)})
+    assert st == 3, inst.log.text()
+    inner = inst.log.find("vehicle: ", "actuator_fade = 0.02 must not exceed actuator_stroke = 0.01 m", status=3)
+    assert inner and inner.message.startswith("vehicle: "), inst.log.text()
     # crash.fmu's own refusal says why, too.
-    assert any(m.startswith("fmi2ExitInitializationMode: ") and "actuator_fade = 0.02" in m
-               for (_, _, m) in messages), messages
+    own = inst.log.find("fmi2ExitInitializationMode: ", "actuator_fade = 0.02", status=3)
+    assert own and own.message.startswith("fmi2ExitInitializationMode: "), inst.log.text()
 
 
 def fresh_temp_entries(before: set[str]) -> set[str]:
