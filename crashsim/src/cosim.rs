@@ -326,7 +326,7 @@ impl<'p> System<'p> {
         let mut units = Vec::with_capacity(self.coupled.units.len());
         for (u, name) in self.coupled.units.iter_mut().zip(&self.coupled.plan.names) {
             units.push(
-                u.save_state()
+                u.serialize_state()
                     .map_err(|e| Error::new(format!("{name}: {e}")))?,
             );
         }
@@ -349,7 +349,7 @@ impl<'p> System<'p> {
             ));
         }
         for ((u, s), name) in c.units.iter_mut().zip(&saved.units).zip(&c.plan.names) {
-            u.restore_state(s)
+            u.deserialize_state(s)
                 .map_err(|e| Error::new(format!("{name}: {e}")))?;
         }
         c.prev.copy_from_slice(&saved.prev);

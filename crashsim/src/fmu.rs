@@ -55,8 +55,6 @@ pub struct Fmu {
     pub model_identifier: String,
     pub guid: String,
     pub can_interpolate_inputs: bool,
-    /// `canGetAndSetFMUstate` and `canSerializeFMUstate` (what [`Instance::save_state`] needs).
-    pub can_save_state: bool,
     pub vars: Vec<VarInfo>,
     by_name: HashMap<String, usize>,
     binding: b::Fmi2Binding,
@@ -88,7 +86,7 @@ struct TypeAttrs {
 
 /// Units, ranges and `canInterpolateInputs` are read from the modelDescription directly: the
 /// `fmi` crate's schema does not expose a Real's `unit` attribute.
-fn read_units(xml: &str) -> Result<(HashMap<String, TypeAttrs>, bool, bool), String> {
+fn read_units(xml: &str) -> Result<(HashMap<String, TypeAttrs>, bool), String> {
     let doc = roxmltree::Document::parse(xml).map_err(|e| e.to_string())?;
     let mut units = HashMap::new();
     for sv in doc
@@ -116,14 +114,12 @@ fn read_units(xml: &str) -> Result<(HashMap<String, TypeAttrs>, bool, bool), Str
             );
         }
     }
-    let cs = doc.descendants().find(|n| n.has_tag_name("CoSimulation"));
-    let flag = |name: &str| {
-        cs.and_then(|n| n.attribute(name))
-            .is_some_and(|v| v == "true")
-    };
-    let interp = flag("canInterpolateInputs");
-    let save = flag("canGetAndSetFMUstate") && flag("canSerializeFMUstate");
-    Ok((units, interp, save))
+    let interp = doc
+        .descendants()
+        .find(|n| n.has_tag_name("CoSimulation"))
+        .and_then(|n| n.attribute("canInterpolateInputs"))
+        .is_some_and(|v| v == "true");
+    Ok((units, interp))
 }
 
 impl Fmu {
@@ -145,7 +141,7 @@ impl Fmu {
         let xml_path = import.archive_path().join("modelDescription.xml");
         let xml = std::fs::read_to_string(&xml_path)
             .map_err(|e| Error::new(ctx(&format!("modelDescription.xml: {e}"))))?;
-        let (mut units, can_interpolate_inputs, can_save_state) = read_units(&xml)
+        let (mut units, can_interpolate_inputs) = read_units(&xml)
             .map_err(|e| Error::new(ctx(&format!("modelDescription.xml does not parse: {e}"))))?;
         let mut vars = Vec::new();
         for v in &md.model_variables.variables {
@@ -199,7 +195,6 @@ impl Fmu {
             model_identifier: cs.model_identifier.clone(),
             guid: md.guid.clone(),
             can_interpolate_inputs,
-            can_save_state,
             vars,
             by_name,
             binding,
@@ -399,68 +394,6 @@ impl<'a> Instance<'a> {
         self.check("fmi2SetRealInputDerivatives", s)
     }
 
-    /// The instance's state as bytes: `fmi2GetFMUstate`, `fmi2SerializeFMUstate`,
-    /// `fmi2FreeFMUstate` (for an FMU that declares `canGetAndSetFMUstate` and
-    /// `canSerializeFMUstate`).
-    pub fn save_state(&mut self) -> Result<Vec<u8>, Error> {
-        let bd = &self.fmu.binding;
-        if !self.fmu.can_save_state
-            || bd.fmi2GetFMUstate.is_err()
-            || bd.fmi2SerializedFMUstateSize.is_err()
-            || bd.fmi2SerializeFMUstate.is_err()
-            || bd.fmi2FreeFMUstate.is_err()
-        {
-            return Err(Error::new(format!(
-                "{}: the FMU cannot get and serialize its state",
-                self.name
-            )));
-        }
-        let mut state: b::fmi2FMUstate = std::ptr::null_mut();
-        // SAFETY: `c` is live; `state` receives a state of this instance, freed below.
-        let s = unsafe { bd.fmi2GetFMUstate(self.c, &mut state) };
-        self.check("fmi2GetFMUstate", s)?;
-        let mut size = 0usize;
-        let s = unsafe { bd.fmi2SerializedFMUstateSize(self.c, state, &mut size) };
-        let result = self.check("fmi2SerializedFMUstateSize", s).and_then(|()| {
-            let mut bytes = vec![0u8; size];
-            let s = unsafe {
-                bd.fmi2SerializeFMUstate(self.c, state, bytes.as_mut_ptr() as *mut _, size)
-            };
-            self.check("fmi2SerializeFMUstate", s).map(|()| bytes)
-        });
-        let s = unsafe { bd.fmi2FreeFMUstate(self.c, &mut state) };
-        let bytes = result?;
-        self.check("fmi2FreeFMUstate", s)?;
-        Ok(bytes)
-    }
-
-    /// Sets the instance to a state [`Instance::save_state`] gave: `fmi2DeSerializeFMUstate`,
-    /// `fmi2SetFMUstate`, `fmi2FreeFMUstate`.
-    pub fn restore_state(&mut self, bytes: &[u8]) -> Result<(), Error> {
-        let bd = &self.fmu.binding;
-        if !self.fmu.can_save_state
-            || bd.fmi2DeSerializeFMUstate.is_err()
-            || bd.fmi2SetFMUstate.is_err()
-            || bd.fmi2FreeFMUstate.is_err()
-        {
-            return Err(Error::new(format!(
-                "{}: the FMU cannot deserialize and set its state",
-                self.name
-            )));
-        }
-        let mut state: b::fmi2FMUstate = std::ptr::null_mut();
-        // SAFETY: `c` is live; `bytes` is a buffer of its length; `state` is freed below.
-        let s = unsafe {
-            bd.fmi2DeSerializeFMUstate(self.c, bytes.as_ptr() as *const _, bytes.len(), &mut state)
-        };
-        self.check("fmi2DeSerializeFMUstate", s)?;
-        let s = unsafe { bd.fmi2SetFMUstate(self.c, state) };
-        let result = self.check("fmi2SetFMUstate", s);
-        let s = unsafe { bd.fmi2FreeFMUstate(self.c, &mut state) };
-        result?;
-        self.check("fmi2FreeFMUstate", s)
-    }
-
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
         let s = unsafe { self.fmu.binding.fmi2DoStep(self.c, t, h, 1) };
         self.check("fmi2DoStep", s)
@@ -493,4 +426,68 @@ unsafe extern "C" fn libc_free(p: *mut std::os::raw::c_void) {
 /// The instance name as a C string (for messages).
 pub fn c_name(s: &CStr) -> String {
     s.to_string_lossy().into_owned()
+}
+
+/// FMU states as bytes, for a master that keeps them (crash.fmu composes its own FMU state of
+/// its inner FMUs').
+impl Instance<'_> {
+    /// The instance's state as bytes: `fmi2GetFMUstate`, `fmi2SerializeFMUstate`,
+    /// `fmi2FreeFMUstate` (for an FMU that declares `canGetAndSetFMUstate` and
+    /// `canSerializeFMUstate`; the caller checks the declaration).
+    pub fn serialize_state(&mut self) -> Result<Vec<u8>, Error> {
+        let bd = &self.fmu.binding;
+        if bd.fmi2GetFMUstate.is_err()
+            || bd.fmi2SerializedFMUstateSize.is_err()
+            || bd.fmi2SerializeFMUstate.is_err()
+            || bd.fmi2FreeFMUstate.is_err()
+        {
+            return Err(Error::new(format!(
+                "{}: the FMU cannot get and serialize its state",
+                self.name
+            )));
+        }
+        let mut state: b::fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: `c` is live; `state` receives a state of this instance, freed below.
+        let s = unsafe { bd.fmi2GetFMUstate(self.c, &mut state) };
+        self.check("fmi2GetFMUstate", s)?;
+        let mut size = 0usize;
+        let s = unsafe { bd.fmi2SerializedFMUstateSize(self.c, state, &mut size) };
+        let result = self.check("fmi2SerializedFMUstateSize", s).and_then(|()| {
+            let mut bytes = vec![0u8; size];
+            let s = unsafe {
+                bd.fmi2SerializeFMUstate(self.c, state, bytes.as_mut_ptr() as *mut _, size)
+            };
+            self.check("fmi2SerializeFMUstate", s).map(|()| bytes)
+        });
+        let s = unsafe { bd.fmi2FreeFMUstate(self.c, &mut state) };
+        let bytes = result?;
+        self.check("fmi2FreeFMUstate", s)?;
+        Ok(bytes)
+    }
+
+    /// Sets the instance to a state [`Instance::serialize_state`] gave: `fmi2DeSerializeFMUstate`,
+    /// `fmi2SetFMUstate`, `fmi2FreeFMUstate`.
+    pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), Error> {
+        let bd = &self.fmu.binding;
+        if bd.fmi2DeSerializeFMUstate.is_err()
+            || bd.fmi2SetFMUstate.is_err()
+            || bd.fmi2FreeFMUstate.is_err()
+        {
+            return Err(Error::new(format!(
+                "{}: the FMU cannot deserialize and set its state",
+                self.name
+            )));
+        }
+        let mut state: b::fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: `c` is live; `bytes` is a buffer of its length; `state` is freed below.
+        let s = unsafe {
+            bd.fmi2DeSerializeFMUstate(self.c, bytes.as_ptr() as *const _, bytes.len(), &mut state)
+        };
+        self.check("fmi2DeSerializeFMUstate", s)?;
+        let s = unsafe { bd.fmi2SetFMUstate(self.c, state) };
+        let result = self.check("fmi2SetFMUstate", s);
+        let s = unsafe { bd.fmi2FreeFMUstate(self.c, &mut state) };
+        result?;
+        self.check("fmi2FreeFMUstate", s)
+    }
 }

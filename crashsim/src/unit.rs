@@ -20,6 +20,16 @@ use crate::Error;
 pub trait Unit {
     /// `fmi2SetupExperiment` without tolerance.
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error>;
+    /// The unit's state as bytes (`fmi2GetFMUstate` and `fmi2SerializeFMUstate`), for a master
+    /// that keeps states apart from the unit ([`crate::cosim::System::save`]); a unit that cannot
+    /// says so.
+    fn serialize_state(&mut self) -> Result<Vec<u8>, Error> {
+        Err(Error::new("this unit cannot serialize its state"))
+    }
+    /// Sets the state [`Unit::serialize_state`] gave.
+    fn deserialize_state(&mut self, _state: &[u8]) -> Result<(), Error> {
+        Err(Error::new("this unit cannot deserialize a state"))
+    }
     /// `fmi2EnterInitializationMode`.
     fn enter_initialization_mode(&mut self) -> Result<(), Error>;
     /// `fmi2ExitInitializationMode`.
@@ -47,15 +57,6 @@ pub trait Unit {
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error>;
     /// `fmi2Terminate`.
     fn terminate(&mut self) -> Result<(), Error>;
-    /// The unit's state as bytes (`fmi2GetFMUstate` and `fmi2SerializeFMUstate`), for a master
-    /// that goes back in time ([`crate::cosim::System::save`]); a unit that cannot says so.
-    fn save_state(&mut self) -> Result<Vec<u8>, Error> {
-        Err(Error::new("this unit cannot save its state"))
-    }
-    /// Sets the state [`Unit::save_state`] gave.
-    fn restore_state(&mut self, _state: &[u8]) -> Result<(), Error> {
-        Err(Error::new("this unit cannot restore a state"))
-    }
 }
 
 /// The [`Unit`] methods that a wrapper passes on one to one, written once: each expands to
@@ -119,14 +120,14 @@ impl Unit for Instance<'_> {
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
         Instance::setup_experiment(self, start, stop)
     }
+    fn serialize_state(&mut self) -> Result<Vec<u8>, Error> {
+        Instance::serialize_state(self)
+    }
+    fn deserialize_state(&mut self, state: &[u8]) -> Result<(), Error> {
+        Instance::deserialize_state(self, state)
+    }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
         Instance::do_step(self, t, h)
-    }
-    fn save_state(&mut self) -> Result<Vec<u8>, Error> {
-        Instance::save_state(self)
-    }
-    fn restore_state(&mut self, state: &[u8]) -> Result<(), Error> {
-        Instance::restore_state(self, state)
     }
     unit_calls!(instance_call);
 }

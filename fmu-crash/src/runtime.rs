@@ -76,8 +76,8 @@ pub struct Runtime {
     ti: f64,
     on_grid: bool,
     lookahead: Option<SavedSystem>,
-    /// Every inner FMU can save its state (look-ahead and FMU states possible).
-    can_save: bool,
+    /// Which inner FMUs can save their state (all: look-ahead and FMU states possible).
+    can_save: Vec<bool>,
     stepped: bool,
     v0: f64,
     barrier_distance: f64,
@@ -167,9 +167,18 @@ fn resource_folder() -> Result<PathBuf, String> {
     Ok(path)
 }
 
-/// The co-simulation modelIdentifier and the variables (name, causality) of the FMU at `path`,
-/// from its modelDescription.xml (without unpacking the rest).
-fn interface_of(path: &std::path::Path) -> Result<(String, Vec<(String, String)>), String> {
+/// What crash.fmu reads of a component's FMU from its modelDescription.xml (without unpacking
+/// the rest).
+struct Interface {
+    model_identifier: String,
+    /// (name, causality) of every variable.
+    vars: Vec<(String, String)>,
+    /// `canGetAndSetFMUstate` and `canSerializeFMUstate`.
+    can_serialize_state: bool,
+}
+
+/// The [`Interface`] of the FMU at `path`.
+fn interface_of(path: &std::path::Path) -> Result<Interface, String> {
     let what = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
     let file = std::fs::File::open(path).map_err(|e| what(&e))?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| what(&e))?;
@@ -180,9 +189,9 @@ fn interface_of(path: &std::path::Path) -> Result<(String, Vec<(String, String)>
     )
     .map_err(|e| what(&e))?;
     let doc = roxmltree::Document::parse(&xml).map_err(|e| what(&e))?;
-    let identifier = doc
-        .descendants()
-        .find(|n| n.has_tag_name("CoSimulation"))
+    let cs = doc.descendants().find(|n| n.has_tag_name("CoSimulation"));
+    let flag = |name: &str| cs.and_then(|n| n.attribute(name)) == Some("true");
+    let model_identifier = cs
         .and_then(|n| n.attribute("modelIdentifier"))
         .unwrap_or("")
         .to_string();
@@ -196,7 +205,11 @@ fn interface_of(path: &std::path::Path) -> Result<(String, Vec<(String, String)>
             )
         })
         .collect();
-    Ok((identifier, vars))
+    Ok(Interface {
+        model_identifier,
+        vars,
+        can_serialize_state: flag("canGetAndSetFMUstate") && flag("canSerializeFMUstate"),
+    })
 }
 
 /// A parameter value of crash.fmu as a scenario's JSON value.
@@ -284,13 +297,19 @@ impl Runtime {
         let dir = resource_folder()?;
         let mut system = crashsim::ssd::System::read(&dir).map_err(err)?;
         let mut replaced = vec![false; l.components.len()];
+        let mut can_save = vec![false; l.components.len()];
         for (ci, name) in l.components.iter().enumerate() {
             let Some(c) = system.components.iter().find(|c| c.name == *name) else {
                 return Err(format!(
                     "resources/SystemStructure.ssd has no component {name}"
                 ));
             };
-            let (identifier, vars) = interface_of(&c.fmu)?;
+            let Interface {
+                model_identifier: identifier,
+                vars,
+                can_serialize_state,
+            } = interface_of(&c.fmu)?;
+            can_save[ci] = can_serialize_state;
             let same = identifier == l.model_identifiers[ci]
                 && vars.len() == l.interfaces[ci].len()
                 && l.interfaces[ci].iter().all(|(n, causality)| {
@@ -415,7 +434,17 @@ impl Runtime {
                 ));
             }
         }
-        let can_save = plan.fmus.iter().all(|f| f.can_save_state);
+        // Per component of the plan (SSD order, which is the layout's).
+        let can_save: Vec<bool> = plan
+            .names
+            .iter()
+            .map(|n| {
+                l.components
+                    .iter()
+                    .position(|c| c == n)
+                    .is_some_and(|i| can_save[i])
+            })
+            .collect();
         Ok(Runtime {
             system: Some(sys),
             plan,
@@ -462,7 +491,7 @@ impl Runtime {
         }
         let rest = target - self.ti;
         if rest > eps {
-            if self.can_save && self.on_grid {
+            if self.can_save.iter().all(|&c| c) && self.on_grid {
                 self.lookahead = Some(system.save().map_err(err)?);
                 system.step(self.ti, rest).map_err(err)?;
             } else {
@@ -482,13 +511,12 @@ impl Runtime {
 
     /// The system captured for an FMU state.
     pub fn save(&mut self) -> Result<Saved, String> {
-        if !self.can_save {
+        if !self.can_save.iter().all(|&c| c) {
             let names: Vec<&str> = self
-                .plan
-                .fmus
+                .can_save
                 .iter()
                 .zip(&self.plan.names)
-                .filter(|(f, _)| !f.can_save_state)
+                .filter(|(c, _)| !**c)
                 .map(|(_, n)| n.as_str())
                 .collect();
             return Err(format!(
