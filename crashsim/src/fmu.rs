@@ -470,3 +470,67 @@ unsafe extern "C" fn libc_free(p: *mut std::os::raw::c_void) {
 pub fn c_name(s: &CStr) -> String {
     s.to_string_lossy().into_owned()
 }
+
+/// FMU states as bytes, for a master that keeps them (crash.fmu composes its own FMU state of
+/// its inner FMUs').
+impl Instance<'_> {
+    /// The instance's state as bytes: `fmi2GetFMUstate`, `fmi2SerializeFMUstate`,
+    /// `fmi2FreeFMUstate` (for an FMU that declares `canGetAndSetFMUstate` and
+    /// `canSerializeFMUstate`; the caller checks the declaration).
+    pub fn serialize_state(&mut self) -> Result<Vec<u8>, Error> {
+        let bd = &self.fmu.binding;
+        if bd.fmi2GetFMUstate.is_err()
+            || bd.fmi2SerializedFMUstateSize.is_err()
+            || bd.fmi2SerializeFMUstate.is_err()
+            || bd.fmi2FreeFMUstate.is_err()
+        {
+            return Err(Error::new(format!(
+                "{}: the FMU cannot get and serialize its state",
+                self.name
+            )));
+        }
+        let mut state: b::fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: `c` is live; `state` receives a state of this instance, freed below.
+        let s = unsafe { bd.fmi2GetFMUstate(self.c, &mut state) };
+        self.check("fmi2GetFMUstate", s)?;
+        let mut size = 0usize;
+        let s = unsafe { bd.fmi2SerializedFMUstateSize(self.c, state, &mut size) };
+        let result = self.check("fmi2SerializedFMUstateSize", s).and_then(|()| {
+            let mut bytes = vec![0u8; size];
+            let s = unsafe {
+                bd.fmi2SerializeFMUstate(self.c, state, bytes.as_mut_ptr() as *mut _, size)
+            };
+            self.check("fmi2SerializeFMUstate", s).map(|()| bytes)
+        });
+        let s = unsafe { bd.fmi2FreeFMUstate(self.c, &mut state) };
+        let bytes = result?;
+        self.check("fmi2FreeFMUstate", s)?;
+        Ok(bytes)
+    }
+
+    /// Sets the instance to a state [`Instance::serialize_state`] gave: `fmi2DeSerializeFMUstate`,
+    /// `fmi2SetFMUstate`, `fmi2FreeFMUstate`.
+    pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), Error> {
+        let bd = &self.fmu.binding;
+        if bd.fmi2DeSerializeFMUstate.is_err()
+            || bd.fmi2SetFMUstate.is_err()
+            || bd.fmi2FreeFMUstate.is_err()
+        {
+            return Err(Error::new(format!(
+                "{}: the FMU cannot deserialize and set its state",
+                self.name
+            )));
+        }
+        let mut state: b::fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: `c` is live; `bytes` is a buffer of its length; `state` is freed below.
+        let s = unsafe {
+            bd.fmi2DeSerializeFMUstate(self.c, bytes.as_ptr() as *const _, bytes.len(), &mut state)
+        };
+        self.check("fmi2DeSerializeFMUstate", s)?;
+        let s = unsafe { bd.fmi2SetFMUstate(self.c, state) };
+        let result = self.check("fmi2SetFMUstate", s);
+        let s = unsafe { bd.fmi2FreeFMUstate(self.c, &mut state) };
+        result?;
+        self.check("fmi2FreeFMUstate", s)
+    }
+}
