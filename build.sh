@@ -163,7 +163,13 @@ PYEOF
 package_system() {
     local id=$1
     log "dist/$id.fmu: the whole system as one FMU (fmu-$id, GLIBC 2.17)"
-    CARGO_TARGET_DIR="$ROOT/target/fmu" cargo zigbuild --release --locked --target "$ZIG_TARGET" \
+    # Its library links crashsim and so the `fmi` crate, whose fmi-sys runs bindgen for the
+    # target: bindgen's libclang is given the host's C headers (the declarations are the same
+    # for the GLIBC 2.17 target); without them it may not find stddef.h under cargo-zigbuild.
+    local resource
+    resource=$(clang -print-resource-dir)
+    env "BINDGEN_EXTRA_CLANG_ARGS_$ZIG_TRIPLE=-I$resource/include -I/usr/include/x86_64-linux-gnu -I/usr/include" \
+        CARGO_TARGET_DIR="$ROOT/target/fmu" cargo zigbuild --release --locked --target "$ZIG_TARGET" \
         -p "fmu-$id" --features "fmu-$id/export"
     local stage="target/fmu-stage/$id"
     rm -rf "$stage"

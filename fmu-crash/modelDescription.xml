@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="crash" guid="{1a7678f7-e808-d719-4b5f-bfa339e7c89e}" description="The whole crash system (controller, vehicle and occupant FMUs in resources/, wired by their SSD) as one FMU, co-simulated inside by crashsim's algorithm at communication_step, with the study's initial-speed search" author="crash co-simulation FMUs project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2cs 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="crash" guid="{8958f7ec-b627-5cb9-73f1-92058563ad8c}" description="The whole crash system (controller, vehicle and occupant FMUs in resources/, wired by their SSD) as one FMU, co-simulated inside by crashsim's algorithm at communication_step, with the study's initial-speed search" author="crash co-simulation FMUs project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2cs 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="crash" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
@@ -639,8 +639,8 @@
       <Real unit="m/s2" min="0" max="100" start="9.81"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="occupant.internal_step" valueReference="153" description="Internal central-difference step; must also satisfy internal_step * omega_max &lt;= 1 (project default 1e-5 s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-9" max="0.01" start="1e-5"/>
+    <ScalarVariable name="occupant.internal_step" valueReference="153" description="Internal central-difference step; must also satisfy internal_step * omega_max &lt;= 1 (project default 1e-4 s: the study's peaks move by &lt; 0.001 % from 1e-5 s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-9" max="0.01" start="0.0001"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -152,7 +152,7 @@ pub fn run_units_then_refined<'p>(
         fine: None,
         ..grid
     };
-    let units = set_up(plan, overrides, &told, instantiate)?;
+    let units = set_up(plan, overrides, told.start, Some(told.stop), instantiate)?;
     let mut system = Coupled::new(plan, units, &settings);
     system.initialize(grid.start)?;
     sink(grid.start, &system.curr)?;

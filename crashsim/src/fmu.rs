@@ -225,6 +225,9 @@ pub struct Instance<'a> {
     /// The state [`Instance::save_state`] took (null if none): while there is one, steps are
     /// made with `noSetFMUStatePriorToCurrentPoint = false`.
     saved: b::fmi2FMUstate,
+    /// A state was taken as bytes ([`Instance::serialize_state`]), which its master may set
+    /// again: from then on steps are made with `noSetFMUStatePriorToCurrentPoint = false`.
+    serialized: bool,
 }
 
 fn status_name(s: b::fmi2Status) -> &'static str {
@@ -278,6 +281,7 @@ impl<'a> Instance<'a> {
             c,
             _callbacks: callbacks,
             saved: std::ptr::null_mut(),
+            serialized: false,
         })
     }
 
@@ -406,7 +410,7 @@ impl<'a> Instance<'a> {
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
-        let no_set_prior = self.saved.is_null() as b::fmi2Boolean;
+        let no_set_prior = (self.saved.is_null() && !self.serialized) as b::fmi2Boolean;
         let s = unsafe { self.fmu.binding.fmi2DoStep(self.c, t, h, no_set_prior) };
         self.check("fmi2DoStep", s)
     }
@@ -505,6 +509,7 @@ impl Instance<'_> {
         let s = unsafe { bd.fmi2FreeFMUstate(self.c, &mut state) };
         let bytes = result?;
         self.check("fmi2FreeFMUstate", s)?;
+        self.serialized = true;
         Ok(bytes)
     }
 
