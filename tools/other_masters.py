@@ -203,14 +203,14 @@ def build_container(out: Path, step: float) -> Path:
 
 
 def run_fmu(fmu: Path, results: Path, sid: str, step: float,
-            extra: dict | None = None) -> tuple[dict[str, float], float]:
-    """``simulate_fmu`` of a whole-system FMU (container or crash.fmu) with ``<id>.ssv`` as
-    start values; (peaks, seconds)."""
+            start: dict | None = None) -> tuple[dict[str, float], float]:
+    """``simulate_fmu`` of a whole-system FMU (container or crash.fmu) with ``start`` (default:
+    ``<id>.ssv``) as start values; (peaks, seconds)."""
     from fmpy import simulate_fmu
 
     precrash, after = SCENARIOS[sid]
-    start = read_ssv(results / f"{sid}.ssv")
-    start.update(extra or {})
+    if start is None:
+        start = read_ssv(results / f"{sid}.ssv")
     t0 = time.perf_counter()
     r = simulate_fmu(str(fmu), start_values=start, stop_time=precrash + after,
                      output_interval=step)
@@ -247,6 +247,25 @@ def run_fmi_sim(fmu: Path, results: Path, sid: str, step: float,
     return peaks(cols["time"] - precrash, cols), dt
 
 
+def crashsim_seconds(sid: str, work: Path) -> float:
+    """Wall-clock time of ``crashsim study --only ID --no-criteria --jobs 1`` (the run the other
+    masters make: the 1 ms outputs, with crashsim's initial-speed search)."""
+    out = work / f"timed-{sid}"
+    t0 = time.perf_counter()
+    subprocess.run(
+        [str(CRASHSIM), "study", "--ssp", str(DIST / "crash.ssp"), "--only", sid,
+         "--no-criteria", "--jobs", "1", "--out", str(out)],
+        check=True, stdout=subprocess.DEVNULL,
+    )
+    return time.perf_counter() - t0
+
+
+#: crash.fmu's own initial-speed search for case 5, as the study runs it (55 km/h exactly: a
+#: rounded 15.2778 m/s resolves another v0 of the band the ABS relay makes, see README).
+CASE5_SEARCH = {"controller.case": 5, "search_initial_speed": True, "impact_speed": 55 / 3.6,
+                "precrash_time": 1.5}
+
+
 def compare(results: Path, work: Path) -> list[dict]:
     """Every master on every scenario: rows of {master, step, scenario, peaks, rel, seconds}."""
     rows = []
@@ -256,21 +275,24 @@ def compare(results: Path, work: Path) -> list[dict]:
         rel = {k: (p[k] - ref[sid][k]) / ref[sid][k] for k in p}
         rows.append(dict(master=master, step=step, scenario=sid, peaks=p, rel=rel, seconds=dt))
 
-    for sid in SCENARIOS:
-        add("crashsim", 1e-3, sid, ref[sid], None)
-    for step in (1e-3, 1e-4):
-        container = build_container(work / f"container_{step:g}.fmu", step)
-        for sid in SCENARIOS:
-            add("FMPy simulate_ssp", step, sid, *run_simulate_ssp(results, sid, step))
-            add("FMPy container_fmu", step, sid, *run_fmu(container, results, sid, step))
+    containers = {step: build_container(work / f"container_{step:g}.fmu", step)
+                  for step in (1e-3, 1e-4)}
     crash_fmu = DIST / "crash.fmu"
-    if crash_fmu.is_file():
-        for sid in SCENARIOS:
+    for sid in SCENARIOS:
+        add("crashsim", 1e-3, sid, ref[sid], crashsim_seconds(sid, work))
+        if crash_fmu.is_file():
             add("crash.fmu in FMPy simulate_fmu", 1e-3, sid,
                 *run_fmu(crash_fmu, results, sid, 1e-3))
+            if sid == "case5":
+                add("crash.fmu in FMPy simulate_fmu, its own search", 1e-3, sid,
+                    *run_fmu(crash_fmu, results, sid, 1e-3, start=CASE5_SEARCH))
             if FMI_SIM.is_file():
                 add("crash.fmu in fmi-sim", 1e-3, sid,
                     *run_fmi_sim(crash_fmu, results, sid, 1e-3, work))
+        for step in (1e-3, 1e-4):
+            add("FMPy container_fmu", step, sid, *run_fmu(containers[step], results, sid, step))
+        for step in (1e-3, 1e-4):
+            add("FMPy simulate_ssp", step, sid, *run_simulate_ssp(results, sid, step))
     return rows
 
 
@@ -278,7 +300,8 @@ def markdown(rows: list[dict]) -> str:
     short = {"max_crush_m": "crush (m)", "max_pitch_deg": "pitch (°)",
              "max_lower_body_displacement_m": "lower body (m)", "max_theta2_deg": "θ2 (°)",
              "max_theta3_deg": "θ3 (°)", "max_head_displacement_m": "head (m)"}
-    head = "| scenario | master | step (s) | " + " | ".join(short.values()) + " | time (s) |"
+    head = ("| scenario | master | step (s) | " + " | ".join(short.values())
+            + " | wall time (s) |")
     lines = [head, "|" + "---|" * (4 + len(short))]
     for r in rows:
         cells = []
