@@ -9,8 +9,11 @@
 //! the file holds, per scenario and peak, their spread over the initial speeds 1e-4 m/s apart
 //! within 4e-3 m/s of the old v0 that meet the barrier within the tolerance (`band_spread`, written by
 //! the ignored test `write_band_spreads` below). Each peak must be within 0.1 % of the old
-//! value or within that spread; the scenarios without a search (validation, case 1) must be
-//! bit-identical. Uses the packaged `dist/crash.ssp` (run `./build.sh` first).
+//! value or within that spread; in the scenarios without a search (validation, case 1) the
+//! vehicle's peaks must be bit-identical. The occupant's peaks moved once more, by design: the
+//! occupant is now driven by the vehicle's accelerations (fmu-occupant/README.md, "Why the
+//! occupant is driven by accelerations": at most 0.03 %), so theirs are held to 0.1 % (or the
+//! band spread) in every scenario. Uses the packaged `dist/crash.ssp` (run `./build.sh` first).
 
 mod common;
 
@@ -47,11 +50,18 @@ fn every_peak_within_a_tenth_of_a_percent_or_the_band_spread_of_the_old_study() 
         for (key, p) in &o.peaks {
             let old = r["peaks"][key].as_f64().unwrap();
             let dev = (p.value - old).abs();
-            if !searched {
+            let of_vehicle = PEAKS
+                .iter()
+                .any(|q| q.key == *key && q.component == "vehicle");
+            if !searched && of_vehicle {
                 assert_eq!(p.value, old, "{}: {key} must be bit-identical", sc.id);
                 continue;
             }
-            let spread = r["band_spread"][key].as_f64().unwrap();
+            let spread = if searched {
+                r["band_spread"][key].as_f64().unwrap()
+            } else {
+                0.0
+            };
             let allowed = (1e-3 * old.abs()).max(spread);
             report.push(format!(
                 "{} {key}: {:+.3} % (band spread {:.3} %)",
