@@ -16,6 +16,13 @@ fn crashsim() -> Command {
     Command::new(env!("CARGO_BIN_EXE_crashsim"))
 }
 
+/// `crashsim sweep SPEC --ssp dist/crash.ssp`, to which a test adds its options.
+fn sweep_of(spec: &Path) -> Command {
+    let mut c = crashsim();
+    c.arg("sweep").arg(spec).arg("--ssp").arg(dist("crash.ssp"));
+    c
+}
+
 /// The CSV as (header, rows of fields); fields with a quoted comma are kept whole.
 fn read_csv(p: &Path) -> (Vec<String>, Vec<Vec<String>>) {
     let text = std::fs::read_to_string(p).unwrap();
@@ -70,11 +77,7 @@ fn a_grid_row_equals_the_study_summary_and_failed_runs_are_rows() {
     .unwrap();
     let out = p.path("sweep");
     let sweep = |extra: &[&str]| {
-        let o = crashsim()
-            .arg("sweep")
-            .arg(&spec)
-            .arg("--ssp")
-            .arg(dist("crash.ssp"))
+        let o = sweep_of(&spec)
             .arg("--out")
             .arg(&out)
             .args(extra)
@@ -194,11 +197,7 @@ fn a_run_that_crashes_its_worker_is_a_row_and_the_others_run_on() {
     )
     .unwrap();
     let out = p.path("sweep");
-    let o = crashsim()
-        .arg("sweep")
-        .arg(&spec)
-        .arg("--ssp")
-        .arg(dist("crash.ssp"))
+    let o = sweep_of(&spec)
         .arg("--controller")
         .arg(dist("fixtures/pi_controller_segv.fmu"))
         .arg("--out")
@@ -243,15 +242,7 @@ fn a_bad_spec_is_refused_before_any_run_with_out_untouched() {
             ),
         )
         .unwrap();
-        let o = crashsim()
-            .arg("sweep")
-            .arg(&spec)
-            .arg("--ssp")
-            .arg(dist("crash.ssp"))
-            .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap();
+        let o = sweep_of(&spec).arg("--out").arg(&out).output().unwrap();
         assert_eq!(o.status.code(), Some(1));
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(err.contains(want), "{vary}: {err}");
@@ -329,14 +320,8 @@ fn a_stopped_sweep_is_taken_up_by_the_next_one_even_after_a_refused_one() {
     .unwrap();
     let out = p.path("sweep");
     let cmd = |spec: &Path, out: &Path| {
-        let mut c = crashsim();
-        c.arg("sweep")
-            .arg(spec)
-            .arg("--ssp")
-            .arg(dist("crash.ssp"))
-            .arg("--out")
-            .arg(out)
-            .args(["--jobs", "1"]);
+        let mut c = sweep_of(spec);
+        c.arg("--out").arg(out).args(["--jobs", "1"]);
         c
     };
     let mut child = cmd(&spec, &out)

@@ -13,14 +13,15 @@ use std::time::Instant;
 /// Runs of the benchmark's sweep.
 pub const RUNS: usize = 100;
 
-/// The benchmark's sweep: cases 1-5 × 20 impact speeds over 8-20 m/s, each a direct impact
-/// (`precrash_time` 0: no initial-speed search), 0.4 s after the impact, with its criteria run.
+/// The benchmark's sweep: cases 1-5 × 20 impact speeds over 8-20 m/s, each as the paper's cases
+/// run (1.5 s of control before the impact, so with the initial-speed search), 0.4 s after the
+/// impact, with its criteria run: the runs of a design study.
 fn spec_json() -> String {
     let speeds: Vec<String> = (0..RUNS / 5)
         .map(|k| format!("{:?}", 8.0 + 12.0 * k as f64 / (RUNS / 5 - 1) as f64))
         .collect();
     format!(
-        r#"{{"base": {{"id": "bench", "title": "bench sweep", "case": 1, "impact_speed": 10, "precrash_time": 0}},
+        r#"{{"base": {{"id": "bench", "title": "bench sweep", "case": 1, "impact_speed": 10, "precrash_time": 1.5}},
             "vary": {{"case": [1, 2, 3, 4, 5], "impact_speed": [{}]}}, "design": "grid"}}"#,
         speeds.join(", ")
     )
@@ -103,9 +104,9 @@ pub fn section_sweep(md: &mut String, root: &Path, reps: usize) -> Res<(f64, f64
     md.push_str("## 5. Sweep throughput: crashsim sweep and Dask, 1 and 2 workers\n\n");
     let _ = write!(
         md,
-        "{RUNS} runs: cases 1-5 × 20 impact speeds over 8-20 m/s, each a direct impact \
-         (`precrash_time` 0, no initial-speed search), 0.4 s after the impact and its criteria \
-         run (10 kHz), one row each. `crashsim sweep --jobs N` (N worker processes, each loading \
+        "{RUNS} runs: cases 1-5 × 20 impact speeds over 8-20 m/s, each as the paper's cases run \
+         (1.5 s of control before the impact, with the initial-speed search), 0.4 s after the \
+         impact and its criteria run (10 kHz), one row each. `crashsim sweep --jobs N` (N worker processes, each loading \
          the system once) and `python -m crashsim_fmpy.sweep --local N` (a Dask LocalCluster of N \
          worker processes, each task a chunk of runs through `crashsim sweep-worker`; timed from \
          the master's own report, the runs on the cluster only: the cluster's start, about 2 s, \
