@@ -118,20 +118,26 @@ PYEOF
     )
 }
 
+# stage_fmu ID: target/fmu-stage/ID with what every FMU of crate fmu-ID holds: its
+# modelDescription.xml, binaries/linux64/ID.so (GLIBC 2.17), documentation/ (variables.md,
+# index.html from the variable table and the READMEs per FMI 2.0 section 2.3, LICENSE.txt).
+stage_fmu() {
+    local id=$1 stage="target/fmu-stage/$1"
+    rm -rf "$stage"
+    mkdir -p "$stage/binaries/linux64" "$stage/documentation"
+    cp "fmu-$id/modelDescription.xml" "$stage/modelDescription.xml"
+    cp "target/fmu/$ZIG_TRIPLE/release/lib$id.so" "$stage/binaries/linux64/$id.so"
+    cp "fmu-$id/variables.md" "$stage/documentation/variables.md"
+    cargo run --release --locked -q -p "fmu-$id" --example "$id-artefacts" -- \
+        --documentation "$stage/documentation" >/dev/null
+    cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
+}
+
 package() {
     mkdir -p dist
     for id in "${FMUS[@]}"; do
-        local stage="target/fmu-stage/$id"
-        rm -rf "$stage"
-        mkdir -p "$stage/binaries/linux64" "$stage/documentation"
-        cp "fmu-$id/modelDescription.xml" "$stage/modelDescription.xml"
-        cp "target/fmu/$ZIG_TRIPLE/release/lib$id.so" "$stage/binaries/linux64/$id.so"
-        cp "fmu-$id/variables.md" "$stage/documentation/variables.md"
-        # documentation/index.html (FMI 2.0 section 2.3), from the variable table and the READMEs.
-        cargo run --release --locked -q -p "fmu-$id" --example "$id-artefacts" -- \
-            --documentation "$stage/documentation" >/dev/null
-        cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
-        zip_folder "$stage" "$ROOT/dist/$id.fmu"
+        stage_fmu "$id"
+        zip_folder "target/fmu-stage/$id" "$ROOT/dist/$id.fmu"
         echo "packaged dist/$id.fmu"
     done
 }
@@ -172,14 +178,8 @@ package_system() {
         CARGO_TARGET_DIR="$ROOT/target/fmu" cargo zigbuild --release --locked --target "$ZIG_TARGET" \
         -p "fmu-$id" --features "fmu-$id/export"
     local stage="target/fmu-stage/$id"
-    rm -rf "$stage"
-    mkdir -p "$stage/binaries/linux64" "$stage/documentation" "$stage/resources"
-    cp "fmu-$id/modelDescription.xml" "$stage/modelDescription.xml"
-    cp "target/fmu/$ZIG_TRIPLE/release/lib$id.so" "$stage/binaries/linux64/$id.so"
-    cp "fmu-$id/variables.md" "$stage/documentation/variables.md"
-    cargo run --release --locked -q -p "fmu-$id" --example "$id-artefacts" -- \
-        --documentation "$stage/documentation" >/dev/null
-    cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
+    stage_fmu "$id"
+    mkdir -p "$stage/resources"
     "$PY" - "$ROOT" "$stage/resources" <<'PYEOF'
 import os, re, shutil, sys
 root, res = sys.argv[1], sys.argv[2]
