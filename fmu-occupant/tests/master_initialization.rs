@@ -106,20 +106,6 @@ const INPUTS: [&str; 9] = [
     "a",
 ];
 
-fn values(m: &VehicleMotion) -> [f64; 9] {
-    [
-        m.x,
-        m.v,
-        m.z,
-        m.z_dot,
-        m.z_ddot,
-        m.theta,
-        m.theta_dot,
-        m.theta_ddot,
-        m.a,
-    ]
-}
-
 /// How a master feeds the occupant.
 #[derive(Clone, Copy, Debug)]
 struct Master {
@@ -141,8 +127,13 @@ fn run(crash: Crash, master: Master) -> Vec<(&'static str, f64)> {
         .unwrap();
     inst.enter_initialization_mode().unwrap();
     if master.propagates {
-        inst.set("fmi2SetReal", VarType::Real, &vrs, &values(&crash.at(0.0)))
-            .unwrap();
+        inst.set(
+            "fmi2SetReal",
+            VarType::Real,
+            &vrs,
+            &crash.at(0.0).input_values(),
+        )
+        .unwrap();
     }
     inst.exit_initialization_mode().unwrap();
     let outputs: Vec<&'static str> = OccupantFmu::variables()
@@ -156,10 +147,10 @@ fn run(crash: Crash, master: Master) -> Vec<(&'static str, f64)> {
     let n = (crash.stop() / h).round() as usize;
     for k in 0..n {
         let t = k as f64 * h;
-        let now = values(&crash.at(t));
+        let now = crash.at(t).input_values();
         inst.set("fmi2SetReal", VarType::Real, &vrs, &now).unwrap();
         if master.derivatives {
-            let next = values(&crash.at(t + h));
+            let next = crash.at(t + h).input_values();
             let chord: Vec<f64> = now.iter().zip(&next).map(|(a, b)| (b - a) / h).collect();
             inst.set_input_derivatives(&vrs, &[1; 9], &chord).unwrap();
         }

@@ -71,6 +71,22 @@ pub struct VehicleMotion {
 }
 
 impl VehicleMotion {
+    /// The components in the order of the occupant FMU's inputs (value references 0-8), as a
+    /// master sets them.
+    pub fn input_values(&self) -> [f64; 9] {
+        [
+            self.x,
+            self.v,
+            self.z,
+            self.z_dot,
+            self.z_ddot,
+            self.theta,
+            self.theta_dot,
+            self.theta_ddot,
+            self.a,
+        ]
+    }
+
     /// `self + s · rate`, componentwise (linear extrapolation of the inputs).
     pub fn advanced(&self, rate: &VehicleMotion, s: f64) -> VehicleMotion {
         VehicleMotion {

@@ -2,8 +2,8 @@
 //! the physics alone, and a master's whole communication step.
 
 use crate::models::{
-    io_with, motion_inputs, new_occupant, new_vehicle, occupant_motion, ABS_INPUTS,
-    OCCUPANT_INPUTS, VEHICLE_PARAMS,
+    io_with, new_occupant, new_vehicle, occupant_motion, ABS_INPUTS, OCCUPANT_INPUTS,
+    VEHICLE_PARAMS,
 };
 use crate::report::{format_time, row_ratio, row_time, TIME_HEAD};
 use crate::{err, Res};
@@ -192,7 +192,7 @@ impl Component {
             Component::Vehicle => (0..4).map(|vr| (vr, 0.0)).collect(),
             Component::Occupant => {
                 let (start, _) = occupant_motion();
-                (0..9).zip(motion_inputs(&start)).collect()
+                (0..9).zip(start.input_values()).collect()
             }
         }
     }
@@ -200,7 +200,7 @@ impl Component {
     /// The occupant's input derivatives (value references 0-8, the motion's rate), on both sides.
     fn occupant_derivatives() -> (Vec<u32>, [f64; 9]) {
         let (_, rate) = occupant_motion();
-        ((0..9).collect(), motion_inputs(&rate))
+        ((0..9).collect(), rate.input_values())
     }
 
     /// `fmi2DoStep(h)` via the C ABI and the same span in-process, as interleaved pairs: for the

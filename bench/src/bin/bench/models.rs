@@ -39,21 +39,6 @@ pub fn occupant_motion() -> (
     (start, rate)
 }
 
-/// A motion's components in the order of the occupant FMU's inputs (value references 0-8).
-pub fn motion_inputs(m: &occupant::physics::VehicleMotion) -> [f64; 9] {
-    [
-        m.x,
-        m.v,
-        m.z,
-        m.z_dot,
-        m.z_ddot,
-        m.theta,
-        m.theta_dot,
-        m.theta_ddot,
-        m.a,
-    ]
-}
-
 pub fn new_vehicle() -> vehicle::physics::Vehicle {
     let io = io_with::<vehicle::VehicleFmu>(VEHICLE_PARAMS);
     vehicle::physics::Vehicle::new(vehicle::params(&io)).expect("vehicle")
