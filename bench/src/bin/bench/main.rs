@@ -149,12 +149,7 @@ fn real_main(o: &Options, root: &Path) -> Res<()> {
         report::targets_table(&mut md, &old_vs_new_targets(&r));
         md.push('\n');
         md.push_str(&body);
-        if let Some(dir) = o.out.parent() {
-            std::fs::create_dir_all(dir)?;
-        }
-        std::fs::write(&o.out, md)?;
-        progress(&format!("wrote {}", o.out.display()));
-        return Ok(());
+        return write_report(&o.out, &md, &progress);
     }
     let figures = run_sections(&mut body, o, root, &progress)?;
     let mut md = String::new();
@@ -180,11 +175,16 @@ fn real_main(o: &Options, root: &Path) -> Res<()> {
         md.push('\n');
     }
     md.push_str(&body);
-    if let Some(dir) = o.out.parent() {
+    write_report(&o.out, &md, &progress)
+}
+
+/// Writes the report `md` to `out` (its folder made if missing) and says so.
+fn write_report(out: &Path, md: &str, progress: &dyn Fn(&str)) -> Res<()> {
+    if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir)?;
     }
-    std::fs::write(&o.out, md)?;
-    progress(&format!("wrote {}", o.out.display()));
+    std::fs::write(out, md)?;
+    progress(&format!("wrote {}", out.display()));
     Ok(())
 }
 
