@@ -147,12 +147,8 @@ pub fn run_units_then_refined<'p>(
     let fine_grid = Grid::new(&settings, Some(refine))?;
     let (ks, _, _) = fine_grid.fine.expect("a refined grid");
     // The FMUs are told the later of the two runs' stop times.
-    let told = Grid {
-        stop: grid.stop.max(fine_grid.stop),
-        fine: None,
-        ..grid
-    };
-    let units = set_up(plan, overrides, told.start, Some(told.stop), instantiate)?;
+    let stop = grid.stop.max(fine_grid.stop);
+    let units = set_up(plan, overrides, grid.start, Some(stop), instantiate)?;
     let mut system = Coupled::new(plan, units, &settings);
     system.initialize(grid.start)?;
     sink(grid.start, &system.curr)?;
