@@ -636,7 +636,9 @@ pub struct InstantiateArgs {
     pub with_callbacks: bool,
     pub with_logger: bool,
     pub logging_on: bool,
-    /// Sets `FMI2CS_TEST_PANIC` to this function name for the duration of the call.
+    /// Sets `FMI2CS_TEST_PANIC` to `FUNCTION@NAME` (this function, for this instance's name only)
+    /// for the duration of the call: instances that a system FMU creates meanwhile, in another
+    /// test's thread, carry other names and do not take the hook.
     pub panic_in: Option<String>,
 }
 
@@ -716,7 +718,8 @@ impl Inst {
                 call()
             }
             Some(func) => exclusive(|| {
-                std::env::set_var("FMI2CS_TEST_PANIC", func);
+                let name = String::from_utf8_lossy(a.name.as_deref().unwrap_or_default());
+                std::env::set_var("FMI2CS_TEST_PANIC", format!("{func}@{name}"));
                 let c = call();
                 std::env::remove_var("FMI2CS_TEST_PANIC");
                 c

@@ -1398,7 +1398,8 @@ fn panic_hook_read_at_instantiate(id: &str) {
     // Under `exclusive`: no other thread instantiates while the variable is set.
     exclusive(|| {
         let _unset = UnsetPanicHook;
-        std::env::set_var("FMI2CS_TEST_PANIC", "fmi2DoStep");
+        // Scoped to this instance, as every use of the hook in the suite is.
+        std::env::set_var("FMI2CS_TEST_PANIC", "fmi2DoStep@late_hook");
         inst.init();
         inst.step_ok(fmu.md.step_size);
         inst.step_ok(fmu.md.step_size);

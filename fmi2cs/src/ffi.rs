@@ -203,7 +203,8 @@ pub unsafe fn instantiate<M: Model>(
         }
         let mut inst = Box::new(inst);
         inst.set_resource_location(c_str(resource_location));
-        inst.panic_in = std::env::var("FMI2CS_TEST_PANIC").ok();
+        inst.panic_in =
+            crate::instance::panic_hook(std::env::var("FMI2CS_TEST_PANIC").ok().as_deref(), name);
         let ptr = Box::into_raw(inst) as fmi2Component;
         registry()
             .instances

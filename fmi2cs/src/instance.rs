@@ -147,6 +147,18 @@ pub struct Snapshot<M: Model> {
     pub model: Option<M>,
 }
 
+/// The function in which an instance named `name` shall panic, from the value of
+/// `FMI2CS_TEST_PANIC`: `FUNCTION` applies to every instance created while it is set,
+/// `FUNCTION@NAME` only to the instance called `NAME`. The scoped form keeps the hook away from
+/// instances that other code creates meanwhile (a system FMU instantiating the FMUs it holds).
+pub(crate) fn panic_hook(value: Option<&str>, name: &str) -> Option<String> {
+    let value = value?;
+    match value.split_once('@') {
+        None => Some(value.to_string()),
+        Some((function, only)) => (only == name).then(|| function.to_string()),
+    }
+}
+
 /// An FMU instance.
 pub struct Instance<M: Model> {
     name: CString,
@@ -715,6 +727,21 @@ mod tests {
 
     use super::*;
     use crate::{ModelInfo, Variable, Variables};
+
+    #[test]
+    fn panic_hook_scoped_to_an_instance_name() {
+        assert_eq!(panic_hook(None, "a"), None);
+        assert_eq!(
+            panic_hook(Some("fmi2DoStep"), "a").as_deref(),
+            Some("fmi2DoStep")
+        );
+        assert_eq!(
+            panic_hook(Some("fmi2DoStep@a"), "a").as_deref(),
+            Some("fmi2DoStep")
+        );
+        assert_eq!(panic_hook(Some("fmi2DoStep@a"), "vehicle"), None);
+        assert_eq!(panic_hook(Some("fmi2DoStep@"), "a"), None);
+    }
     use std::cell::RefCell;
     use std::ffi::CStr;
     use std::os::raw::c_char;
