@@ -131,18 +131,22 @@ impl Fmu {
         if !path.is_file() {
             return Err(Error::new(ctx("no such file")));
         }
-        crate::ssd::check_archive_bounds(path, &crate::ssd::Limits::default())
+        let dir = tempfile::Builder::new()
+            .prefix("crashsim-fmu")
+            .tempdir()
+            .map_err(|e| Error::new(ctx(&format!("no temporary folder ({e})"))))?;
+        crate::ssd::extract_archive(path, dir.path(), &crate::ssd::Limits::default())
             .map_err(|e| Error::new(ctx(&format!("cannot import ({e})"))))?;
-        let import: Fmi2Import = fmi::import::from_path(path)
+        let xml_path = dir.path().join("modelDescription.xml");
+        let xml = std::fs::read_to_string(&xml_path)
+            .map_err(|e| Error::new(ctx(&format!("modelDescription.xml: {e}"))))?;
+        let import = Fmi2Import::new(dir, &xml)
             .map_err(|e| Error::new(ctx(&format!("cannot import ({e})"))))?;
         let md = import.model_description();
         let cs = md
             .co_simulation
             .as_ref()
             .ok_or_else(|| Error::new(ctx("it does not support Co-Simulation")))?;
-        let xml_path = import.archive_path().join("modelDescription.xml");
-        let xml = std::fs::read_to_string(&xml_path)
-            .map_err(|e| Error::new(ctx(&format!("modelDescription.xml: {e}"))))?;
         let (mut units, can_interpolate_inputs) = read_units(&xml)
             .map_err(|e| Error::new(ctx(&format!("modelDescription.xml does not parse: {e}"))))?;
         let mut vars = Vec::new();

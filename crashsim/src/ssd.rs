@@ -152,6 +152,7 @@ fn extract_bounded<R: std::io::Read + std::io::Seek>(
     zip: &mut zip::ZipArchive<R>,
     dir: &Path,
     limits: &Limits,
+    kind: &str,
 ) -> Result<(), String> {
     use std::io::Read;
     let Limits {
@@ -161,7 +162,7 @@ fn extract_bounded<R: std::io::Read + std::io::Seek>(
     } = *limits;
     if zip.len() > entries {
         return Err(format!(
-            "{} entries, more than the {entries} an SSP may have",
+            "{} entries, more than the {entries} {kind} may have",
             zip.len()
         ));
     }
@@ -194,7 +195,7 @@ fn extract_bounded<R: std::io::Read + std::io::Seek>(
                 )
             } else {
                 format!(
-                    "the entries decompress to more than {total_bytes} bytes, the limit of an SSP (at entry {name:?})"
+                    "the entries decompress to more than {total_bytes} bytes, the limit of {kind} (at entry {name:?})"
                 )
             });
         }
@@ -203,36 +204,13 @@ fn extract_bounded<R: std::io::Read + std::io::Seek>(
     Ok(())
 }
 
-/// Checks that the zip archive `path` (an FMU) stays within `limits` when decompressed, by
-/// decompressing every entry into nothing: the `fmi` crate's importer extracts FMUs without a
-/// bound, so the master measures them first.
-pub fn check_archive_bounds(path: &Path, limits: &Limits) -> Result<(), String> {
-    use std::io::Read;
+/// Extracts the zip archive `path` (an FMU) into `dir` within `limits`, as an SSP is
+/// extracted: the `fmi` crate's own importer extracts without a bound, so the master extracts
+/// FMUs itself and hands the folder to the importer.
+pub fn extract_archive(path: &Path, dir: &Path, limits: &Limits) -> Result<(), String> {
     let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("not a zip archive ({e})"))?;
-    if zip.len() > limits.entries {
-        return Err(format!(
-            "{} entries, more than the {} an archive may have",
-            zip.len(),
-            limits.entries
-        ));
-    }
-    let mut total: u64 = 0;
-    for i in 0..zip.len() {
-        let mut entry = zip.by_index(i).map_err(|e| e.to_string())?;
-        let name = entry.name().to_string();
-        let room = limits.entry_bytes.min(limits.total_bytes - total);
-        let n = std::io::copy(&mut (&mut entry).take(room + 1), &mut std::io::sink())
-            .map_err(|e| format!("entry {name:?}: {e}"))?;
-        if n > room {
-            return Err(format!(
-                "entry {name:?} decompresses to more than {room} bytes (limits: {} bytes an entry, {} in all)",
-                limits.entry_bytes, limits.total_bytes
-            ));
-        }
-        total += n;
-    }
-    Ok(())
+    extract_bounded(&mut zip, dir, limits, "an FMU")
 }
 
 impl System {
@@ -254,7 +232,7 @@ impl System {
         let dir = tempfile::tempdir().map_err(|e| {
             Error::new(format!("SSP {}: no temporary folder ({e})", path.display()))
         })?;
-        extract_bounded(&mut zip, dir.path(), limits)
+        extract_bounded(&mut zip, dir.path(), limits, "an SSP")
             .map_err(|e| Error::new(format!("SSP {}: cannot extract ({e})", path.display())))?;
         let root = dir.path().to_path_buf();
         Self::read_dir(&root, Some(dir))

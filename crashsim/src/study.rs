@@ -569,17 +569,26 @@ pub fn run_scenario_recorded(
 /// filter of the head acceleration needs (`criteria::filter`).
 pub const CRITERIA_STEP: f64 = 1e-4;
 
-/// The outputs of a criteria run from the impact on, as they come.
+/// The channels of a criteria run from the impact on, as they come: those of
+/// `criteria::report::columns::CHANNELS` that the system has (every output is in the 1 ms CSV;
+/// the 10 kHz record holds what the criteria and the ISO-MME data set read).
 struct CriteriaRecord {
     refine: cosim::Refine,
     t_impact: f64,
+    /// The index in a row (`Plan::columns`) of each recorded channel.
+    picks: Vec<usize>,
     table: criteria::csv::Table,
 }
 
 impl CriteriaRecord {
     fn new(plan: &Plan, sc: &Scenario) -> CriteriaRecord {
+        let all = plan.columns();
+        let picks: Vec<usize> = criteria::report::columns::CHANNELS
+            .iter()
+            .filter_map(|c| all.iter().position(|a| a == c))
+            .collect();
         let mut names = vec![criteria::report::columns::TIME.to_string()];
-        names.extend(plan.columns());
+        names.extend(picks.iter().map(|&i| all[i].clone()));
         let step = CRITERIA_STEP.min(sc.communication_step);
         let rows = (sc.after_impact / step).ceil() as usize + 2;
         let columns: Vec<Vec<f64>> = (0..names.len()).map(|_| Vec::with_capacity(rows)).collect();
@@ -589,6 +598,7 @@ impl CriteriaRecord {
                 step,
             },
             t_impact: sc.precrash_time,
+            picks,
             table: criteria::csv::Table { names, columns },
         }
     }
@@ -597,8 +607,8 @@ impl CriteriaRecord {
         if t >= self.t_impact - 1e-12 {
             let columns = &mut self.table.columns;
             columns[0].push(t);
-            for (c, v) in columns[1..].iter_mut().zip(row) {
-                c.push(*v);
+            for (c, &i) in columns[1..].iter_mut().zip(&self.picks) {
+                c.push(row[i]);
             }
         }
         Ok(())
@@ -607,7 +617,8 @@ impl CriteriaRecord {
 
 /// The criteria run of a resolved scenario: the same run as the study's (same v0, barrier and
 /// communication steps, so the same numbers) up to the impact, then communication steps of
-/// [`CRITERIA_STEP`]. Returns every output from the impact on (`time` first, as in the CSV).
+/// [`CRITERIA_STEP`]. Returns the criteria's channels from the impact on (`time` first, as in
+/// the CSV).
 pub fn criteria_record(plan: &Plan, o: &Outcome) -> Result<criteria::csv::Table, Error> {
     criteria_record_through(plan, o, &mut |p, i| {
         Ok(Box::new(Instance::new(&p.fmus[i], &p.names[i], false)?))
@@ -634,8 +645,8 @@ fn criteria_record_through(
     Ok(record.table)
 }
 
-/// Makes the criteria run of `o` and writes, in `dir`: `<id>_10khz.csv` (every output from the
-/// impact on) and the ISO-MME 1.6 data set `isomme/<id>/`; returns the criteria JSON (what
+/// Makes the criteria run of `o` and writes, in `dir`: `<id>_10khz.csv` (the criteria's channels
+/// from the impact on) and the ISO-MME 1.6 data set `isomme/<id>/`; returns the criteria JSON (what
 /// `crashsim criteria <id>_10khz.csv` prints) with where the record is.
 pub fn criteria_outputs(plan: &Plan, o: &Outcome, dir: &Path) -> Result<serde_json::Value, Error> {
     criteria_outputs_of(o, criteria_record(plan, o)?, dir)
@@ -679,7 +690,7 @@ fn write_table(p: &Path, tab: &criteria::csv::Table) -> Result<(), Error> {
     let mut w = std::io::BufWriter::new(f);
     writeln!(w, "{}", tab.names.join(","))?;
     let mut line = String::new();
-    let mut num = Number::new();
+    let mut num = criteria::text::Number::new();
     for k in 0..tab.columns.first().map_or(0, Vec::len) {
         line.clear();
         for (i, c) in tab.columns.iter().enumerate() {
@@ -733,154 +744,6 @@ pub fn run_scenario_with(
     Ok(tracker.finish(scenario.clone(), resolved))
 }
 
-/// An `f64` as `{:?}` writes it (the shortest text that reads back to the same number:
-/// `0.0001`, `1.0`, `1e-5`, `1.5e16`, `-0.0`, `NaN`, `inf`), from the digits of the faster
-/// `ryu` (the same shortest, closest digits, laid out its own way), for the CSV files.
-struct Number {
-    ryu: ryu::Buffer,
-    out: String,
-}
-
-impl Number {
-    fn new() -> Number {
-        Number {
-            ryu: ryu::Buffer::new(),
-            out: String::with_capacity(32),
-        }
-    }
-
-    fn debug(&mut self, x: f64) -> &str {
-        self.out.clear();
-        if !x.is_finite() {
-            self.out.push_str(if x.is_nan() {
-                "NaN"
-            } else if x > 0.0 {
-                "inf"
-            } else {
-                "-inf"
-            });
-            return &self.out;
-        }
-        if x == 0.0 {
-            self.out
-                .push_str(if x.is_sign_negative() { "-0.0" } else { "0.0" });
-            return &self.out;
-        }
-        if may_tie(x) {
-            // Its exact value is short: two shortest texts may be equally close, and `ryu`
-            // takes the even one where core takes the upper one (96385028347924.625).
-            use std::fmt::Write as _;
-            let _ = write!(self.out, "{x:?}");
-            return &self.out;
-        }
-        let ax = x.abs();
-        if (1e-4..1e16).contains(&ax) {
-            // Here ryu writes what {:?} writes (`0.0001`, `12.5`, `1.0`, `-3.25`).
-            self.out.push_str(self.ryu.format_finite(x));
-            return &self.out;
-        }
-        if x.is_sign_negative() {
-            self.out.push('-');
-        }
-        // ryu's text: [-]digits[.digits][e[+-]exp]; here the digits d1 d2 ... dn (no
-        // leading or trailing zeros) and e with x = 0.d1...dn · 10^e.
-        let text = self.ryu.format_finite(x.abs());
-        let (mantissa, exp) = match text.find(['e', 'E']) {
-            Some(k) => (
-                &text[..k],
-                text[k + 1..]
-                    .parse::<i32>()
-                    .expect("ryu writes an integer exponent"),
-            ),
-            None => (text, 0),
-        };
-        let mut digits = [0u8; 40];
-        let (mut n, mut point) = (0usize, None);
-        for b in mantissa.bytes() {
-            if b == b'.' {
-                point = Some(n);
-            } else {
-                digits[n] = b;
-                n += 1;
-            }
-        }
-        let mut e = point.unwrap_or(n) as i32 + exp;
-        let lead = digits[..n].iter().take_while(|&&d| d == b'0').count();
-        e -= lead as i32;
-        let mut digits = &digits[lead..n];
-        while let [rest @ .., b'0'] = digits {
-            digits = rest;
-        }
-        let push = |out: &mut String, d: &[u8]| out.extend(d.iter().map(|&b| b as char));
-        if (1e-4..1e16).contains(&ax) {
-            if e <= 0 {
-                self.out.push_str("0.");
-                self.out.extend(std::iter::repeat_n('0', (-e) as usize));
-                push(&mut self.out, digits);
-            } else if e as usize >= digits.len() {
-                push(&mut self.out, digits);
-                self.out
-                    .extend(std::iter::repeat_n('0', e as usize - digits.len()));
-                self.out.push_str(".0");
-            } else {
-                push(&mut self.out, &digits[..e as usize]);
-                self.out.push('.');
-                push(&mut self.out, &digits[e as usize..]);
-            }
-        } else {
-            push(&mut self.out, &digits[..1]);
-            if digits.len() > 1 {
-                self.out.push('.');
-                push(&mut self.out, &digits[1..]);
-            }
-            self.out.push('e');
-            self.out.push_str(itoa_i32(e - 1, &mut [0u8; 12]));
-        }
-        &self.out
-    }
-}
-
-/// Whether the exact decimal value of `x` (finite, not 0) has at most about 20 significant
-/// digits, the only case in which two shortest texts can be equally close to it: `x` = m·2^e
-/// with m odd is an integer of up to 2^53 (exactly written, never a tie) or has
-/// log10(m·5^-e) + 1 significant digits.
-fn may_tie(x: f64) -> bool {
-    let bits = x.to_bits();
-    let exp_bits = ((bits >> 52) & 0x7ff) as i32;
-    let frac = bits & ((1u64 << 52) - 1);
-    let (m, e) = if exp_bits == 0 {
-        (frac, -1074)
-    } else {
-        (frac | (1u64 << 52), exp_bits - 1075)
-    };
-    let tz = m.trailing_zeros() as i32;
-    let (m, e) = (m >> tz, e + tz);
-    if e >= 0 {
-        return x.abs() >= 9007199254740992.0;
-    }
-    let m_bits = 64 - m.leading_zeros() as i32;
-    f64::from(m_bits) * std::f64::consts::LOG10_2 + f64::from(-e) * 5f64.log10() <= 21.0
-}
-
-/// `e` in decimal.
-fn itoa_i32(e: i32, buf: &mut [u8; 12]) -> &str {
-    let mut k = buf.len();
-    let mut u = e.unsigned_abs();
-    loop {
-        k -= 1;
-        buf[k] = b'0' + (u % 10) as u8;
-        u /= 10;
-        if u == 0 {
-            break;
-        }
-    }
-    if e < 0 {
-        k -= 1;
-        buf[k] = b'-';
-    }
-    std::str::from_utf8(&buf[k..]).expect("ASCII digits")
-}
-
 /// Writes the rows of a run as CSV: a header `time,<columns>`, then every value with the
 /// shortest text that reads back to the same `f64`.
 struct CsvWriter {
@@ -905,7 +768,7 @@ impl CsvWriter {
 
     fn row(&mut self, t: f64, row: &[f64]) -> Result<(), Error> {
         self.line.clear();
-        let mut num = Number::new();
+        let mut num = criteria::text::Number::new();
         self.line.push_str(num.debug(t));
         for v in row {
             self.line.push(',');
@@ -1060,69 +923,4 @@ pub fn resolved_ssv(o: &Outcome) -> String {
         v0 = o.resolved.v0,
         bd = o.resolved.barrier_distance
     )
-}
-
-#[cfg(test)]
-mod number_tests {
-    use super::Number;
-
-    #[test]
-    fn numbers_are_written_as_debug_writes_them() {
-        let mut num = Number::new();
-        let mut check = |x: f64| {
-            let want = format!("{x:?}");
-            assert_eq!(num.debug(x), want, "bits {:#x}", x.to_bits());
-        };
-        for x in [
-            0.0,
-            -0.0,
-            1.0,
-            -1.0,
-            0.1,
-            1e-4,
-            9.999999999999999e-5,
-            1e-5,
-            1.5e-7,
-            1e16,
-            9999999999999998.0,
-            1e15,
-            123456.789,
-            5e-324,
-            f64::MAX,
-            f64::MIN_POSITIVE,
-            f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            15.277777777777777,
-            1.9000000000000001,
-            -2.5e-300,
-            100.0,
-            0.30000000000000004,
-            f64::from_bits(0x42d5_ea58_d816_0528), // 96385028347924.625
-            0.5,
-            0.125,
-            1e22,
-            2e-3,
-        ] {
-            check(x);
-        }
-        // Random bit patterns, and random values of the ranges a run writes.
-        let mut s = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            s
-        };
-        for _ in 0..300_000 {
-            check(f64::from_bits(next()));
-            let m = (next() >> 11) as f64 / (1u64 << 53) as f64;
-            let e = (next() % 40) as i32 - 20;
-            check(m * 10f64.powi(e));
-            check(-m);
-            // Short binary fractions and large integers, where ties live.
-            let k = (next() % 60) as i32 - 10;
-            check((next() >> (next() % 64)) as f64 * 2f64.powi(-k));
-        }
-    }
 }

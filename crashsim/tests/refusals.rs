@@ -445,8 +445,8 @@ fn the_default_limits_hold_the_packaged_system() {
 }
 
 #[test]
-fn fmu_archives_are_measured_within_the_same_bounds_before_import() {
-    use crashsim::ssd::{check_archive_bounds, Limits};
+fn fmu_archives_are_extracted_within_the_same_bounds() {
+    use crashsim::ssd::{extract_archive, Limits};
     let d = tempfile::tempdir().unwrap();
     let p = d.path().join("bomb.fmu");
     let mut z = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());
@@ -462,16 +462,20 @@ fn fmu_archives_are_measured_within_the_same_bounds_before_import() {
         total_bytes: 2 << 20,
         entries: 10,
     };
-    let e = check_archive_bounds(&p, &limits).unwrap_err();
+    let out = tempfile::tempdir().unwrap();
+    let e = extract_archive(&p, out.path(), &limits).unwrap_err();
     assert_names(&e, &["binaries/linux64/bomb.so", "more than 1048576 bytes"]);
-    // The packaged FMUs are within the default bounds (Fmu::load measures every FMU so).
+    // The packaged FMUs are within the default bounds (Fmu::load extracts every FMU so).
     let sys = unpacked();
     for f in ["abs", "vehicle", "occupant"] {
-        check_archive_bounds(
+        let out = tempfile::tempdir().unwrap();
+        extract_archive(
             &sys.path().join(format!("resources/{f}.fmu")),
+            out.path(),
             &Limits::default(),
         )
         .unwrap();
+        assert!(out.path().join("modelDescription.xml").is_file());
     }
 }
 

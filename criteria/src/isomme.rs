@@ -192,8 +192,10 @@ pub fn write(dir: &Path, test: &Test, channels: &[Channel]) -> Result<(), Error>
         line(&mut s, "Time of maximum value", format!("{tmax:?}"));
         line(&mut s, "First global minimum value", format!("{min:?}"));
         line(&mut s, "Time of minimum value", format!("{tmin:?}"));
-        for v in &c.data {
-            let _ = writeln!(s, "{v:?}");
+        let mut num = crate::text::Number::new();
+        for &v in &c.data {
+            s.push_str(num.debug(v));
+            s.push('\n');
         }
         let p = chdir.join(format!("{}.{:03}", test.id, i + 1));
         std::fs::write(&p, s).map_err(|e| io(&p, e))?;

@@ -30,6 +30,7 @@ pub mod report;
 pub mod risk;
 mod signal;
 pub mod summary;
+pub mod text;
 
 pub use signal::Error;
 

@@ -31,6 +31,9 @@ pub mod columns {
     pub const VEHICLE_V: &str = "vehicle.v";
     /// Vehicle (CG) longitudinal acceleration, m/s².
     pub const VEHICLE_A: &str = "vehicle.a";
+    /// Every channel [`super::Channels::from_table`] reads besides [`TIME`]: what a record
+    /// needs for the criteria and the ISO-MME data set.
+    pub const CHANNELS: [&str; 7] = [HEAD, CHEST, NECK_FZ, NECK_FX, NECK_MY, VEHICLE_V, VEHICLE_A];
 }
 
 /// The unfiltered channels of a run from time zero on, evenly sampled.
