@@ -152,12 +152,7 @@ fn best_pair(p: &Pwl, lim: f64) -> (Hic, (usize, usize)) {
     // Skipped: windows whose HIC is certainly below `floor` (the margins cover the rounding
     // of the bounds and of m²·√m against m^2.5).
     let cut = floor * (1.0 - 1e-9);
-    let mut best = Hic {
-        value: 0.0,
-        t1: t[0],
-        t2: t[0],
-    };
-    let mut best_ij = (0, 0);
+    let mut best = Best::new(t);
     for i in 0..n {
         if amax[i] <= 0.0 || lim * amax[i].powf(2.5) * (1.0 + 1e-9) < floor {
             continue;
@@ -168,21 +163,44 @@ fn best_pair(p: &Pwl, lim: f64) -> (Hic, (usize, usize)) {
             // m²·√m is within a few ulps of m^2.5: a window that cannot beat the best so
             // far (or the floor) by that margin skips the costlier powf.
             let m = integral / d;
-            if integral > 0.0 && d * (m * m * m.sqrt()) * (1.0 + 1e-12) < best.value.max(cut) {
+            if integral > 0.0 && d * (m * m * m.sqrt()) * (1.0 + 1e-12) < best.hic.value.max(cut) {
                 continue;
             }
-            let h = hic_of(integral, d);
-            if h > best.value {
-                best = Hic {
-                    value: h,
-                    t1: t[i],
-                    t2: t[j],
-                };
-                best_ij = (i, j);
-            }
+            best.offer(hic_of(integral, d), t, i, j);
         }
     }
-    (best, best_ij)
+    (best.hic, best.ij)
+}
+
+/// The best window so far and its pair of samples: a window replaces it only if strictly
+/// better, so the first of equal ones stays.
+struct Best {
+    hic: Hic,
+    ij: (usize, usize),
+}
+
+impl Best {
+    fn new(t: &[f64]) -> Best {
+        Best {
+            hic: Hic {
+                value: 0.0,
+                t1: t[0],
+                t2: t[0],
+            },
+            ij: (0, 0),
+        }
+    }
+
+    fn offer(&mut self, h: f64, t: &[f64], i: usize, j: usize) {
+        if h > self.hic.value {
+            self.hic = Hic {
+                value: h,
+                t1: t[i],
+                t2: t[j],
+            };
+            self.ij = (i, j);
+        }
+    }
 }
 
 /// Maximum of `f` on `[a, b]` by golden-section search (and the ends).
@@ -230,30 +248,17 @@ mod tests {
     /// Every pair of samples in order, the first best kept: what [`best_pair`] must equal.
     pub(super) fn best_pair_of_every_pair(p: &Pwl, lim: f64) -> (Hic, (usize, usize)) {
         let t = p.t;
-        let mut best = Hic {
-            value: 0.0,
-            t1: t[0],
-            t2: t[0],
-        };
-        let mut best_ij = (0, 0);
+        let mut best = Best::new(t);
         for i in 0..t.len() {
             for j in i + 1..t.len() {
                 let d = t[j] - t[i];
                 if d > lim {
                     break;
                 }
-                let h = hic_of(p.cum[j] - p.cum[i], d);
-                if h > best.value {
-                    best = Hic {
-                        value: h,
-                        t1: t[i],
-                        t2: t[j],
-                    };
-                    best_ij = (i, j);
-                }
+                best.offer(hic_of(p.cum[j] - p.cum[i], d), t, i, j);
             }
         }
-        (best, best_ij)
+        (best.hic, best.ij)
     }
 
     #[test]
