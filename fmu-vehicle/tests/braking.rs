@@ -108,3 +108,54 @@ fn large_torque_locks_the_wheels_and_holds_them() {
         "{slide_decel} vs {want}"
     );
 }
+
+/// After the car stops, its speed decays exponentially towards zero under the regularized
+/// friction; it must reach exactly zero with every output and the speed's square staying a
+/// normal number on the way (a subnormal operand or result costs a microcode assist per
+/// operation on x86: the sub-steps of that stretch ran twice as slow when the flush was at
+/// `f64::MIN_POSITIVE`, while v² already underflowed below |v| = 1.5e-154).
+#[test]
+fn a_stopped_car_reaches_rest_without_subnormal_numbers() {
+    let inputs = Inputs {
+        brake_torque_front: 1500.0,
+        brake_torque_rear: 800.0,
+        ..Inputs::default()
+    };
+    let mut car = Vehicle::new(open_road(10.0)).unwrap();
+    let mut smallest_nonzero = f64::INFINITY;
+    for k in 0..12_000 {
+        car.advance(&inputs, 1e-3);
+        let o = car.outputs();
+        for (name, x) in [
+            ("v", o.v),
+            ("a", o.a),
+            ("slip_front", o.slip_front),
+            ("slip_rear", o.slip_rear),
+            ("omega_front", o.omega_front),
+            ("omega_rear", o.omega_rear),
+        ] {
+            assert!(
+                !x.is_subnormal(),
+                "t = {} s: {name} = {x:e} is subnormal",
+                (k + 1) as f64 * 1e-3
+            );
+        }
+        assert!(
+            o.v == 0.0 || (o.v * o.v).is_normal(),
+            "t = {} s: v = {:e}, v² = {:e} is not a normal number",
+            (k + 1) as f64 * 1e-3,
+            o.v,
+            o.v * o.v
+        );
+        if o.v != 0.0 {
+            smallest_nonzero = smallest_nonzero.min(o.v.abs());
+        }
+    }
+    let o = car.outputs();
+    assert_eq!(o.v, 0.0, "the car is at rest after 12 s");
+    // The decay did pass through the range that used to go subnormal.
+    assert!(
+        smallest_nonzero < 1e-140,
+        "smallest |v| {smallest_nonzero:e}"
+    );
+}

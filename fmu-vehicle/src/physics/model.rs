@@ -384,8 +384,17 @@ fn actuator_force(p: &VehicleParams, demand: f64, travel: f64) -> f64 {
     demand * factor
 }
 
+/// Below this a velocity (m/s, rad/s) or a position (m, rad) is set to zero after each
+/// sub-step: physically nothing, and above the square root of `f64::MIN_POSITIVE` (1.5e-154),
+/// so that squares and products with the forces (the kinetic energy, the work of each force
+/// group) stay normal numbers. A result in or below the subnormal range costs a microcode
+/// assist per operation on x86: after the car stops, its speed decays exponentially, and
+/// with the flush at `f64::MIN_POSITIVE` the sub-steps ran about twice as slow for the 2 s
+/// the speed took from 1e-154 to 1e-308 (bench section 4, AMD EPYC).
+const NEGLIGIBLE: f64 = 1e-150;
+
 fn flush(v: &mut f64) {
-    if v.abs() < f64::MIN_POSITIVE {
+    if v.abs() < NEGLIGIBLE {
         *v = 0.0;
     }
 }

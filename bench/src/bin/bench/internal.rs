@@ -66,7 +66,8 @@ pub fn section_internal(md: &mut String, cfg: &Config) {
     let s = measure(cfg, || c.sample(black_box(&m)));
     row_time(md, "controller: `Controller::sample` (one ECU sample)", &s);
     md.push_str(
-        "\nThe decayed-state rows check for subnormal slow-down: both models flush values below \
-         `f64::MIN_POSITIVE` to zero after each sub-step, so a decayed state costs the same.\n\n",
+        "\nThe decayed-state rows check for subnormal slow-down: the occupant flushes values below \
+         `f64::MIN_POSITIVE` to zero after each sub-step, the vehicle its velocities and positions \
+         below 1e-150 (their squares stay normal), so a decayed state costs the same.\n\n",
     );
 }

@@ -60,9 +60,10 @@ pub fn child_main(args: &[String]) -> Res<()> {
         step: sc.communication_step,
         input_derivatives: true,
     };
-    // Stream every row as CSV text (what `crashsim study` writes) to /dev/null.
+    // Stream every row as CSV text, as `crashsim study` writes it, to /dev/null.
     let mut w = std::io::BufWriter::new(std::fs::File::create("/dev/null")?);
     let mut line = String::new();
+    let mut num = criteria::text::Number::new();
     let mut subnormal = 0u64;
     let mut segs = Vec::new();
     let mut next_seg = 0.5;
@@ -70,12 +71,13 @@ pub fn child_main(args: &[String]) -> Res<()> {
     let mut t_seg = t0;
     cosim::run(&plan, &ov, settings, &mut |tt, row| {
         line.clear();
-        let _ = write!(line, "{tt:?}");
-        for v in row {
+        line.push_str(num.debug(tt));
+        for &v in row {
             if v.is_subnormal() {
                 subnormal += 1;
             }
-            let _ = write!(line, ",{v:?}");
+            line.push(',');
+            line.push_str(num.debug(v));
         }
         line.push('\n');
         w.write_all(line.as_bytes())?;
