@@ -130,7 +130,7 @@ struct StudyArgs {
     force: bool,
     /// Skip the criteria run of each scenario (the 10 kHz record after the impact,
     /// OUT/<id>_10khz.csv, OUT/isomme/ and the injury criteria of the summary): the 1 ms CSVs
-    /// and the peaks only, in about four fifths of the time.
+    /// and the peaks only, in about three quarters of the time.
     #[arg(long)]
     no_criteria: bool,
 }
