@@ -749,6 +749,7 @@ pub fn run_scenario_with(
 struct CsvWriter {
     w: std::io::BufWriter<std::fs::File>,
     line: String,
+    num: criteria::text::Number,
     path: std::path::PathBuf,
 }
 
@@ -762,17 +763,17 @@ impl CsvWriter {
         Ok(CsvWriter {
             w,
             line: String::new(),
+            num: criteria::text::Number::new(),
             path: p.to_path_buf(),
         })
     }
 
     fn row(&mut self, t: f64, row: &[f64]) -> Result<(), Error> {
         self.line.clear();
-        let mut num = criteria::text::Number::new();
-        self.line.push_str(num.debug(t));
+        self.line.push_str(self.num.debug(t));
         for v in row {
             self.line.push(',');
-            self.line.push_str(num.debug(*v));
+            self.line.push_str(self.num.debug(*v));
         }
         self.line.push('\n');
         self.w
