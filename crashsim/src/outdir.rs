@@ -413,15 +413,17 @@ fn sync_tree(dir: &Path) -> Result<(), Error> {
     let mut files = Vec::new();
     let mut dirs = Vec::new();
     collect_tree(dir, &mut files, &mut dirs)?;
-    let open = |p: &Path| File::open(p).map_err(|e| io_error(p, e));
+    let open: Vec<File> = files
+        .iter()
+        .map(|p| File::open(p).map_err(|e| io_error(p, e)))
+        .collect::<Result<_, _>>()?;
     #[cfg(target_os = "linux")]
-    for p in &files {
-        let f = open(p)?;
+    for f in &open {
         // SAFETY: `f` is an open file; offset 0 and length 0 mean the whole file.
         unsafe { libc::sync_file_range(f.as_raw_fd(), 0, 0, libc::SYNC_FILE_RANGE_WRITE) };
     }
-    for p in &files {
-        open(p)?.sync_all().map_err(|e| io_error(p, e))?;
+    for (f, p) in open.iter().zip(&files) {
+        f.sync_all().map_err(|e| io_error(p, e))?;
     }
     for d in dirs.iter().rev() {
         sync_dir(d)?;

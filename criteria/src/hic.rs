@@ -103,7 +103,7 @@ pub fn hic(t: &[f64], a_g: &[f64], max_window: f64) -> Result<Hic, Error> {
 /// The first pair of samples `(i, j)`, in the order `i`, then `j`, whose window (at most `lim`
 /// long) has the largest HIC, and that HIC.
 ///
-/// The same pair as trying every pair in that order ([`tests::best_pair_of_every_pair`]), in a
+/// The same pair as trying every pair in that order (the unit test compares the two), in a
 /// fraction of the time: windows that cannot reach a lower bound of the maximum are skipped.
 /// The bound (`floor`) is the best of the windows of a few fixed lengths; a row `i` is skipped
 /// whole when `lim · amax^2.5`, with `amax` the largest sample its windows reach (no window's
@@ -246,7 +246,7 @@ mod tests {
     use super::*;
 
     /// Every pair of samples in order, the first best kept: what [`best_pair`] must equal.
-    pub(super) fn best_pair_of_every_pair(p: &Pwl, lim: f64) -> (Hic, (usize, usize)) {
+    fn best_pair_of_every_pair(p: &Pwl, lim: f64) -> (Hic, (usize, usize)) {
         let t = p.t;
         let mut best = Best::new(t);
         for i in 0..t.len() {
