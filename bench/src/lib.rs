@@ -8,8 +8,7 @@ pub mod in_process;
 pub mod mono;
 pub mod stats;
 
-use crashsim::cosim::Plan;
-use crashsim::ssd::System;
+use crashsim::engine::{ssd::System, Plan};
 use crashsim::Error;
 use std::path::PathBuf;
 

@@ -1,4 +1,4 @@
-//! The monolithic floor: the co-simulation algorithm (`crashsim::cosim::run_units`, the same
+//! The monolithic floor: the co-simulation algorithm (`crashsim::engine::run`, the same
 //! code as the master's) over the models called in-process, with no FMI in between (no C ABI,
 //! no state machine, no value-reference or range checks, no registry, no panic guard).
 //!
@@ -10,16 +10,13 @@
 //! type. Same wiring, parameter bindings, overrides, communication points, input rules and
 //! initialization as the co-simulation, by construction.
 //!
-//! The study on top of it ([`run_scenario`], [`resolve`]) is `crashsim::study`'s over a
-//! [`Master`], so the results can be compared bit for bit.
+//! [`Mono`] is a [`Units`]: the study on top of it ([`run_scenario`], [`resolve`]) is
+//! `crashsim::study::run` over those units, so the results can be compared bit for bit.
 
 use abs::Abs;
-use crashsim::cosim::{self, Overrides, Plan, Settings, Sink};
-use crashsim::fmu::Fmu;
-use crashsim::scenario::Scenario;
-use crashsim::ssd::System;
-use crashsim::study::{self, Outcome, Resolved};
-use crashsim::unit::Unit;
+use crashsim::engine::{self, ssd::System, Fmu, Overrides, Plan, Refinement, Rows, Settings};
+use crashsim::engine::{Unit, Units};
+use crashsim::study::{self, Outcome, Record, Resolved, Scenario};
 use crashsim::Error;
 use fmi2cs::{Causality, Io, Model};
 use occupant::OccupantFmu;
@@ -253,29 +250,32 @@ impl<'p> Mono<'p> {
         Ok(Mono { plan, makers })
     }
 
-    /// The monolithic counterpart of `crashsim::cosim::run`: same arguments, same rows.
+    /// The monolithic counterpart of a co-simulation of the plan: same arguments, same rows.
     pub fn run(
         &self,
         overrides: &Overrides,
         settings: Settings,
-        sink: &mut Sink,
+        sink: &mut Rows,
     ) -> Result<(), Error> {
-        self.run_plan(self.plan, overrides, settings, sink)
+        let plan = self.plan;
+        engine::run(
+            plan,
+            overrides,
+            settings,
+            Refinement::None,
+            &mut &*self,
+            sink,
+        )
+        .map(|_| ())
     }
+}
 
-    /// [`Mono::run`] on `plan`: the system's plan or one [`Plan::restricted`] to some of its
-    /// components (each gets the model of the system's component of the same name).
-    pub fn run_plan(
-        &self,
-        plan: &Plan,
-        overrides: &Overrides,
-        settings: Settings,
-        sink: &mut Sink,
-    ) -> Result<(), Error> {
-        cosim::run_units(plan, overrides, settings, sink, &mut |i| {
-            let k = self.plan.component(&plan.names[i])?;
-            Ok((self.makers[k])(&plan.names[i]))
-        })
+/// Each component of a plan (the system's, or one [`Plan::restricted`] to some of its
+/// components) gets the model of the system's component of the same name.
+impl Units for &Mono<'_> {
+    fn make(&mut self, plan: &Plan, i: usize) -> Result<Box<dyn Unit>, Error> {
+        let k = self.plan.component(&plan.names[i])?;
+        Ok((self.makers[k])(&plan.names[i]))
     }
 }
 
@@ -287,72 +287,92 @@ pub struct Work {
     pub steps: u64,
 }
 
-/// A master: runs a system with overrides and settings, streaming rows (the shape of
-/// `crashsim::cosim::run`).
-pub trait Master {
-    /// Runs `plan` (the system's, or one restricted to some of its components).
-    fn run(
-        &self,
-        plan: &Plan,
-        overrides: &Overrides,
-        settings: Settings,
-        sink: &mut Sink,
-    ) -> Result<(), Error>;
+/// The units of `inner`, counted: a run makes its first component's unit once, whose steps are
+/// the run's communication steps.
+struct Counted<'a> {
+    inner: &'a mut dyn Units,
+    work: std::rc::Rc<std::cell::Cell<Work>>,
 }
 
-impl Master for Mono<'_> {
-    fn run(&self, p: &Plan, o: &Overrides, s: Settings, sink: &mut Sink) -> Result<(), Error> {
-        Mono::run_plan(self, p, o, s, sink)
+impl Units for Counted<'_> {
+    fn make(&mut self, plan: &Plan, i: usize) -> Result<Box<dyn Unit>, Error> {
+        let unit = self.inner.make(plan, i)?;
+        if i > 0 {
+            return Ok(unit);
+        }
+        let mut w = self.work.get();
+        w.runs += 1;
+        self.work.set(w);
+        Ok(Box::new(Stepping {
+            inner: unit,
+            work: std::rc::Rc::clone(&self.work),
+        }))
     }
 }
 
-/// The Rust co-simulation master as a [`Master`] (to count its work with the same search).
-pub struct Cosim<'a>(pub &'a Plan);
+/// A unit whose steps are counted.
+struct Stepping {
+    inner: Box<dyn Unit>,
+    work: std::rc::Rc<std::cell::Cell<Work>>,
+}
 
-impl Master for Cosim<'_> {
-    fn run(&self, p: &Plan, o: &Overrides, s: Settings, sink: &mut Sink) -> Result<(), Error> {
-        cosim::run(p, o, s, sink)
+macro_rules! passed_on {
+    ($unit:ident, $call:ident, $method:ident($($arg:ident),*)) => {
+        $unit.inner.$method($($arg),*)
+    };
+}
+
+impl Unit for Stepping {
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
+        self.inner.setup_experiment(start, stop)
     }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
+        let mut w = self.work.get();
+        w.steps += 1;
+        w.simulated_s += h;
+        self.work.set(w);
+        self.inner.do_step(t, h)
+    }
+    fn save_state(&mut self) -> Result<bool, Error> {
+        self.inner.save_state()
+    }
+    fn restore_state(&mut self) -> Result<(), Error> {
+        self.inner.restore_state()
+    }
+    crashsim::unit_calls!(passed_on);
 }
 
-fn counted(
-    m: &dyn Master,
-    work: &mut Work,
-    p: &Plan,
-    o: &Overrides,
-    s: Settings,
-    sink: &mut Sink,
-) -> Result<(), Error> {
-    work.runs += 1;
-    work.simulated_s += s.stop - s.start;
-    work.steps += s.steps();
-    m.run(p, o, s, sink)
-}
-
-/// `crashsim::study::resolve` over any master (the same search function).
+/// `crashsim::study::resolve` over the monolithic units (the same search function), counted
+/// in `work`.
 pub fn resolve(
-    m: &dyn Master,
+    m: &Mono,
     plan: &Plan,
     scenario: &Scenario,
     work: &mut Work,
 ) -> Result<Resolved, Error> {
-    study::resolve_with(plan, scenario, &mut |p, o, s, sink| {
-        counted(m, work, p, o, s, sink)
-    })
+    let cell = std::rc::Rc::new(std::cell::Cell::new(*work));
+    let mut counted = Counted {
+        inner: &mut &*m,
+        work: std::rc::Rc::clone(&cell),
+    };
+    let r = study::resolve(plan, scenario, &mut counted);
+    *work = cell.get();
+    r
 }
 
-/// `crashsim::study::run_scenario` (without CSV) over any master.
+/// `crashsim::study::run` (without CSV) over the monolithic units, counted in `work`.
 pub fn run_scenario(
-    m: &dyn Master,
+    m: &Mono,
     plan: &Plan,
     scenario: &Scenario,
     work: &mut Work,
 ) -> Result<Outcome, Error> {
-    scenario.validate()?;
-    study::run_scenario_with(
-        plan,
-        scenario,
-        &mut |p, o, s, sink| counted(m, work, p, o, s, sink),
-        &mut |_, _| Ok(()),
-    )
+    let cell = std::rc::Rc::new(std::cell::Cell::new(*work));
+    let mut counted = Counted {
+        inner: &mut &*m,
+        work: std::rc::Rc::clone(&cell),
+    };
+    let r = study::run(plan, scenario, &mut counted, Record::Peaks);
+    *work = cell.get();
+    r
 }

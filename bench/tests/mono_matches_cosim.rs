@@ -1,14 +1,14 @@
 //! The monolithic in-process master (bench::mono) runs the models through the same algorithm
-//! (`crashsim::cosim::run_units`) as `crashsim` driving the packaged FMUs through the C ABI: it
+//! (`crashsim::engine::run`) as `crashsim` driving the packaged FMUs through the C ABI: it
 //! must give the SAME numbers, bit for bit (same models' code, same arithmetic, same order of
 //! operations).
 //!
 //! Needs the packaged FMUs (`./build.sh`).
 
 use bench::mono::{self, Mono, Work};
-use crashsim::cosim::{self, Settings};
-use crashsim::scenario;
+use crashsim::engine::{self as cosim, Fmus, Refinement, Settings};
 use crashsim::study;
+use crashsim::study::scenario;
 
 fn rows_of(
     run: impl FnOnce(&mut dyn FnMut(f64, &[f64]) -> Result<(), crashsim::Error>),
@@ -40,7 +40,9 @@ fn every_row_is_bit_identical() {
             step: sc.communication_step,
             input_derivatives: true,
         };
-        let a = rows_of(|sink| cosim::run(&plan, &ov, settings, sink).unwrap());
+        let a = rows_of(|sink| {
+            cosim::run(&plan, &ov, settings, Refinement::None, &mut Fmus, sink).unwrap();
+        });
         let b = rows_of(|sink| m.run(&ov, settings, sink).unwrap());
         assert_eq!(a.len(), b.len());
         let mut max_diff = 0.0f64;
@@ -70,7 +72,7 @@ fn the_study_is_bit_identical() {
     let (system, plan) = bench::load_study().unwrap();
     let m = Mono::new(&system, &plan).unwrap();
     for sc in scenario::paper() {
-        let a = study::run_scenario(&plan, &sc, None, None).unwrap();
+        let a = study::run(&plan, &sc, &mut Fmus, study::Record::Peaks).unwrap();
         let mut work = Work::default();
         let b = mono::run_scenario(&m, &plan, &sc, &mut work).unwrap();
         assert_eq!(a.resolved, b.resolved, "{}", sc.id);
@@ -95,7 +97,7 @@ fn the_monolithic_master_refuses_what_it_cannot_run_in_process() {
     let pi = bench::root().join("dist/fixtures/pi_controller.fmu");
     assert!(pi.is_file(), "{} is missing: run ./build.sh", pi.display());
     system.replace_fmu("controller", &pi).unwrap();
-    let plan = crashsim::cosim::Plan::new(&system).unwrap();
+    let plan = crashsim::engine::Plan::new(&system).unwrap();
     let e = Mono::new(&system, &plan).err().expect("refused").0;
     assert!(
         e.contains("component controller")

@@ -7,9 +7,8 @@
 
 mod runs;
 
-use crashsim::cosim::Plan;
-use crashsim::scenario::Scenario;
-use crashsim::ssd::System;
+use crashsim::engine::{ssd::System, Fmus, Plan};
+use crashsim::study::{Record, Scenario};
 use runs::*;
 
 #[test]
@@ -155,7 +154,8 @@ fn results_through_child_processes_are_bit_identical_to_the_in_process_run() {
     let sc = Scenario::from_json(&std::fs::read_to_string(&file).unwrap(), "s").unwrap();
     let plan = Plan::new(&System::read(&dist("crash.ssp")).unwrap()).unwrap();
     let csv = p.path("in-process.csv");
-    let outcome = crashsim::study::run_scenario(&plan, &sc, Some(&csv), None).unwrap();
+    let outcome =
+        crashsim::study::run(&plan, &sc, &mut Fmus, Record::CsvAndCriteria(&csv)).unwrap();
     assert!(outcome.resolved.iterations > 1);
     assert!(std::fs::read(&csv).unwrap() == std::fs::read(p.path("results/s.csv")).unwrap());
     let json = crashsim::study::summary_json(std::slice::from_ref(&outcome));

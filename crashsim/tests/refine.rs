@@ -1,12 +1,13 @@
-//! The refined communication step of the criteria run (`cosim::run_refined`): up to the time it
+//! The refined communication step of the criteria run (`Refinement::Instead`): up to the time it
 //! starts, the run is the plain run bit for bit; after it, the communication points are the
 //! finer grid; a start that is not a communication point is refused. The refined run made from
 //! the FMU states saved in the plain run is the refined run; the search plan (without the
 //! occupant) gives the vehicle's outputs of the whole system.
 //! Uses the packaged `dist/crash.ssp` (run `./build.sh first`).
 
-use crashsim::cosim::{self, Override, Plan, Refine, Settings};
-use crashsim::ssd::{System, Value};
+use crashsim::engine::{
+    self as cosim, ssd::System, Fmus, Override, Plan, Ran, Refine, Refinement, Settings, Value,
+};
 use std::path::Path;
 
 fn plan() -> Plan {
@@ -33,20 +34,34 @@ fn refined_run_is_the_plain_run_up_to_the_refinement() {
         input_derivatives: true,
     };
     let mut plain: Vec<(f64, Vec<f64>)> = Vec::new();
-    cosim::run(&plan, &ov, settings, &mut |t, r| {
-        plain.push((t, r.to_vec()));
-        Ok(())
-    })
+    cosim::run(
+        &plan,
+        &ov,
+        settings,
+        Refinement::None,
+        &mut Fmus,
+        &mut |t, r| {
+            plain.push((t, r.to_vec()));
+            Ok(())
+        },
+    )
     .unwrap();
     let mut fine: Vec<(f64, Vec<f64>)> = Vec::new();
     let refine = Refine {
         from: 0.05,
         step: 1e-4,
     };
-    cosim::run_refined(&plan, &ov, settings, refine, &mut |t, r| {
-        fine.push((t, r.to_vec()));
-        Ok(())
-    })
+    cosim::run(
+        &plan,
+        &ov,
+        settings,
+        Refinement::Instead(refine),
+        &mut Fmus,
+        &mut |t, r| {
+            fine.push((t, r.to_vec()));
+            Ok(())
+        },
+    )
     .unwrap();
     assert_eq!(fine.len(), 51 + 500);
     for k in 0..=50 {
@@ -60,14 +75,15 @@ fn refined_run_is_the_plain_run_up_to_the_refinement() {
     let c = plan.column("vehicle", "crush").unwrap();
     let (a, b) = (plain.last().unwrap().1[c], fine.last().unwrap().1[c]);
     assert!((a - b).abs() <= 1e-3 * a.abs(), "{a} vs {b}");
-    let e = cosim::run_refined(
+    let e = cosim::run(
         &plan,
         &ov,
         settings,
-        Refine {
+        Refinement::Instead(Refine {
             from: 0.0505,
             step: 1e-4,
-        },
+        }),
+        &mut Fmus,
         &mut |_, _| Ok(()),
     )
     .unwrap_err();
@@ -75,7 +91,7 @@ fn refined_run_is_the_plain_run_up_to_the_refinement() {
 }
 
 /// The full run that saves the FMUs' states at the refinement and makes the refined run from
-/// them (`cosim::run_units_then_refined`) gives the plain run and the refined run bit for bit.
+/// them (`Refinement::Branch`) gives the plain run and the refined run bit for bit.
 #[test]
 fn refined_run_from_saved_states_is_the_refined_run() {
     let plan = plan();
@@ -94,7 +110,7 @@ fn refined_run_from_saved_states_is_the_refined_run() {
         from: 0.05,
         step: 1e-4,
     };
-    let rows = |f: &mut dyn FnMut(&mut cosim::Sink)| {
+    let rows = |f: &mut dyn FnMut(&mut cosim::Rows)| {
         let mut v: Vec<(f64, Vec<f64>)> = Vec::new();
         f(&mut |t, r| {
             v.push((t, r.to_vec()));
@@ -102,32 +118,38 @@ fn refined_run_from_saved_states_is_the_refined_run() {
         });
         v
     };
-    let plain = rows(&mut |s| cosim::run(&plan, &ov, settings, s).unwrap());
-    let refined = rows(&mut |s| cosim::run_refined(&plan, &ov, settings, refine, s).unwrap());
+    let plain = rows(&mut |s| {
+        cosim::run(&plan, &ov, settings, Refinement::None, &mut Fmus, s).unwrap();
+    });
+    let refined = rows(&mut |s| {
+        cosim::run(
+            &plan,
+            &ov,
+            settings,
+            Refinement::Instead(refine),
+            &mut Fmus,
+            s,
+        )
+        .unwrap();
+    });
     let (mut main, mut fine) = (Vec::new(), Vec::new());
-    let saved = cosim::run_units_then_refined(
+    let mut branch = |t: f64, r: &[f64]| {
+        fine.push((t, r.to_vec()));
+        Ok(())
+    };
+    let ran = cosim::run(
         &plan,
         &ov,
         settings,
-        refine,
+        Refinement::Branch(refine, &mut branch),
+        &mut Fmus,
         &mut |t, r| {
             main.push((t, r.to_vec()));
             Ok(())
         },
-        &mut |t, r| {
-            fine.push((t, r.to_vec()));
-            Ok(())
-        },
-        &mut |i| {
-            Ok(Box::new(crashsim::fmu::Instance::new(
-                &plan.fmus[i],
-                &plan.names[i],
-                false,
-            )?))
-        },
     )
     .unwrap();
-    assert!(saved, "the study's FMUs can save their states");
+    assert_eq!(ran, Ran::Complete, "the study's FMUs can save their states");
     assert_eq!(main, plain);
     assert_eq!(fine.len(), refined.len() - 50);
     assert_eq!(fine[..], refined[50..]);
@@ -157,16 +179,30 @@ fn the_search_plan_leaves_the_occupant_out_and_changes_no_vehicle_output() {
         .map(|c| plan.columns().iter().position(|d| d == c).unwrap())
         .collect();
     let mut whole: Vec<Vec<f64>> = Vec::new();
-    cosim::run(&plan, &ov, settings, &mut |_, r| {
-        whole.push(at.iter().map(|&k| r[k]).collect());
-        Ok(())
-    })
+    cosim::run(
+        &plan,
+        &ov,
+        settings,
+        Refinement::None,
+        &mut Fmus,
+        &mut |_, r| {
+            whole.push(at.iter().map(|&k| r[k]).collect());
+            Ok(())
+        },
+    )
     .unwrap();
     let mut part: Vec<Vec<f64>> = Vec::new();
-    cosim::run(&search, &ov, settings, &mut |_, r| {
-        part.push(r.to_vec());
-        Ok(())
-    })
+    cosim::run(
+        &search,
+        &ov,
+        settings,
+        Refinement::None,
+        &mut Fmus,
+        &mut |_, r| {
+            part.push(r.to_vec());
+            Ok(())
+        },
+    )
     .unwrap();
     assert_eq!(part, whole);
     // A plan that leaves out a component another one needs is refused.

@@ -6,10 +6,11 @@
 mod common;
 
 use common::{dist_ssp, edit, unpacked};
-use crashsim::cosim::{self, Override, Plan, Settings};
-use crashsim::ssd::{System, Value};
+use crashsim::engine::{self as cosim, ssd::System, Fmus, Override, Plan, Refinement, Settings};
+use crashsim::engine::{Instance, Unit, Units, Value};
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 fn edit_ssd(dir: &Path, from: &str, to: &str) {
     edit(&dir.join("SystemStructure.ssd"), from, to);
@@ -199,10 +200,17 @@ fn run_error(overrides: &[Override], step: f64) -> String {
         input_derivatives: true,
     };
     let mut rows = 0;
-    let r = cosim::run(&plan, &overrides.to_vec(), settings, &mut |_, _| {
-        rows += 1;
-        Ok(())
-    });
+    let r = cosim::run(
+        &plan,
+        &overrides.to_vec(),
+        settings,
+        Refinement::None,
+        &mut Fmus,
+        &mut |_, _| {
+            rows += 1;
+            Ok(())
+        },
+    );
     assert_eq!(rows, 0, "the run streamed rows before it was refused");
     r.expect_err("the run was accepted").0
 }
@@ -256,14 +264,14 @@ fn communication_step_that_is_not_positive() {
 
 /// The vehicle's FMU instance, except that its output `v` reads NaN from `t_nan` on (a model
 /// that diverged).
-struct NanFrom<'a> {
-    inner: crashsim::fmu::Instance<'a>,
+struct NanFrom {
+    inner: Instance,
     vr: u32,
     t: f64,
     t_nan: f64,
 }
 
-impl crashsim::unit::Unit for NanFrom<'_> {
+impl Unit for NanFrom {
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), crashsim::Error> {
         self.inner.setup_experiment(start, stop)
     }
@@ -329,26 +337,35 @@ fn an_output_that_is_not_a_number_names_the_component_the_variable_and_the_time(
         input_derivatives: true,
     };
     let mut rows = Vec::new();
-    let e = cosim::run_units(
-        &plan,
-        &vec![],
-        settings,
-        &mut |t, _| {
-            rows.push(t);
-            Ok(())
-        },
-        &mut |i| {
-            let inner = crashsim::fmu::Instance::new(&plan.fmus[i], &plan.names[i], false)?;
-            Ok(if i == vehicle {
+    /// The plan's FMUs, the vehicle's wrapped.
+    struct WithNan {
+        vehicle: usize,
+        vr: u32,
+    }
+    impl Units for WithNan {
+        fn make(&mut self, plan: &Plan, i: usize) -> Result<Box<dyn Unit>, crashsim::Error> {
+            let inner = Instance::new(Arc::clone(&plan.fmus[i]), &plan.names[i], false)?;
+            Ok(if i == self.vehicle {
                 Box::new(NanFrom {
                     inner,
-                    vr,
+                    vr: self.vr,
                     t: 0.0,
                     t_nan: 0.005,
                 })
             } else {
                 Box::new(inner)
             })
+        }
+    }
+    let e = cosim::run(
+        &plan,
+        &vec![],
+        settings,
+        Refinement::None,
+        &mut WithNan { vehicle, vr },
+        &mut |t, _| {
+            rows.push(t);
+            Ok(())
         },
     )
     .expect_err("a NaN output was accepted")
@@ -391,7 +408,7 @@ fn ssp_with(dir: &Path, entries: &[(&str, usize)]) -> PathBuf {
 
 #[test]
 fn ssp_extraction_is_bounded_per_entry_and_in_total() {
-    use crashsim::ssd::Limits;
+    use crashsim::engine::ssd::Limits;
     let d = tempfile::tempdir().unwrap();
     let limits = Limits {
         entry_bytes: 1 << 20,
@@ -436,7 +453,7 @@ fn ssp_extraction_is_bounded_per_entry_and_in_total() {
 
 #[test]
 fn the_default_limits_hold_the_packaged_system() {
-    let l = crashsim::ssd::Limits::default();
+    let l = crashsim::engine::ssd::Limits::default();
     assert_eq!(
         (l.entry_bytes, l.total_bytes, l.entries),
         (1 << 30, 2 << 30, 10_000)
@@ -446,7 +463,7 @@ fn the_default_limits_hold_the_packaged_system() {
 
 #[test]
 fn fmu_archives_are_extracted_within_the_same_bounds() {
-    use crashsim::ssd::{extract_archive, Limits};
+    use crashsim::engine::ssd::{extract_archive, Limits};
     let d = tempfile::tempdir().unwrap();
     let p = d.path().join("bomb.fmu");
     let mut z = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());

@@ -17,9 +17,9 @@
 
 mod common;
 
-use crashsim::cosim::{self, Plan, Settings};
-use crashsim::scenario;
-use crashsim::ssd::System;
+use crashsim::engine::ssd::System;
+use crashsim::engine::{self as cosim, Fmus, Plan, Refinement, Settings};
+use crashsim::study::scenario;
 use crashsim::study::{self, Resolved, Tracker, PEAKS};
 use serde_json::Value;
 use std::path::Path;
@@ -41,7 +41,7 @@ fn every_peak_within_a_tenth_of_a_percent_or_the_band_spread_of_the_old_study() 
     let mut bad = Vec::new();
     for sc in scenario::paper() {
         let r = &refs["scenarios"][&sc.id];
-        let o = study::run_scenario(&plan, &sc, None, None).unwrap();
+        let o = study::run(&plan, &sc, &mut Fmus, study::Record::Peaks).unwrap();
         let old_v0 = r["v0_m_s"].as_f64().unwrap();
         let searched = sc.precrash_time > 0.0 && sc.case != 1;
         if !searched {
@@ -113,10 +113,17 @@ fn write_band_spreads() {
                 input_derivatives: true,
             };
             let mut end = (0.0, 0.0);
-            cosim::run(&search, &ov, pre, &mut |_, row| {
-                end = (row[cv], row[cu].max(row[cl]));
-                Ok(())
-            })
+            cosim::run(
+                &search,
+                &ov,
+                pre,
+                Refinement::None,
+                &mut Fmus,
+                &mut |_, row| {
+                    end = (row[cv], row[cu].max(row[cl]));
+                    Ok(())
+                },
+            )
             .unwrap();
             if (end.0 - sc.impact_speed).abs() > study::SPEED_TOLERANCE {
                 continue;
@@ -124,10 +131,17 @@ fn write_band_spreads() {
             n += 1;
             let mut tracker = Tracker::new(&plan, &sc).unwrap();
             let ov = study::overrides(&plan, &sc, v0, end.1).unwrap();
-            cosim::run(&plan, &ov, study::full_run_settings(&sc), &mut |t, row| {
-                tracker.observe(t, row);
-                Ok(())
-            })
+            cosim::run(
+                &plan,
+                &ov,
+                study::full_run_settings(&sc),
+                Refinement::None,
+                &mut Fmus,
+                &mut |t, row| {
+                    tracker.observe(t, row);
+                    Ok(())
+                },
+            )
             .unwrap();
             let resolved = Resolved {
                 v0,

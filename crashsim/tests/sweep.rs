@@ -6,7 +6,7 @@
 
 mod runs;
 
-use crashsim::sweep::{COLUMNS, NOT_COLUMNS};
+use crashsim::runs::sweep::{COLUMNS, NOT_COLUMNS};
 use runs::*;
 use serde_json::Value;
 use std::path::Path;

@@ -32,7 +32,7 @@ pub const SYSTEM: [SystemParam; 4] = [
         "communication_step",
         VarType::Real,
         1e-3,
-        Some((crashsim::scenario::STEP_RANGE.0, crashsim::scenario::STEP_RANGE.1)),
+        Some((crashsim::study::scenario::STEP_RANGE.0, crashsim::study::scenario::STEP_RANGE.1)),
         "s",
         "Communication step of the inner co-simulation (crashsim's algorithm), whatever step the outer master takes",
     ),

@@ -5,7 +5,7 @@
 //! FMUs. At initialization it loads them with `crashsim` (the plan's checks, the refusal rules of
 //! `crashsim --controller` for a component FMU that is not the one it was built with), runs the
 //! study's initial-speed search if asked ([`crashsim::study::resolve`]), and then steps the
-//! system with crashsim's own algorithm ([`crashsim::cosim::System`]) at its parameter
+//! system with crashsim's own algorithm ([`crashsim::engine::System`]) at its parameter
 //! `communication_step`, whatever step the outer master takes (see [`runtime`]).
 //!
 //! Variables ([`layout`]): the system parameters (`communication_step`, `search_initial_speed`,

@@ -18,12 +18,13 @@
 //! unpacked into.
 
 use crate::layout::{self, layout};
-use crashsim::cosim::{Overrides, Plan, SavedSystem, Settings, System};
-use crashsim::scenario::Scenario;
+use crashsim::engine::{Fmus, Overrides, Plan, SavedSystem, Settings, System};
+use crashsim::study::Scenario;
 use fmi2cs::{Io, VarType};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// A system captured for an FMU state ([`crate::Crash::Saved`]).
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -65,9 +66,9 @@ impl Saved {
 
 /// The loaded system of one instance.
 pub struct Runtime {
-    /// Borrows `plan` (dropped first, see `Drop`).
-    system: Option<System<'static>>,
-    plan: Box<Plan>,
+    /// The running system (it owns its plan, which `plan` shares).
+    system: Option<System>,
+    plan: Arc<Plan>,
     /// The parameter values (and start time) it was built from.
     key: Vec<u64>,
     start: f64,
@@ -89,13 +90,6 @@ pub struct Runtime {
 // SAFETY: the runtime is only used within calls of its own instance, which FMI 2.0 allows from one
 // thread at a time; the inner instances are FMU instances, which follow the same rule.
 unsafe impl Send for Runtime {}
-
-impl Drop for Runtime {
-    fn drop(&mut self) {
-        // The instances borrow the plan: they go first.
-        self.system = None;
-    }
-}
 
 /// Runs `f` on the instance's runtime.
 pub fn with_runtime<R>(f: impl FnOnce(&mut Runtime) -> Result<R, String>) -> Result<R, String> {
@@ -295,7 +289,7 @@ impl Runtime {
     ) -> Result<Runtime, String> {
         let l = layout();
         let dir = resource_folder()?;
-        let mut system = crashsim::ssd::System::read(&dir).map_err(err)?;
+        let mut system = crashsim::engine::ssd::System::read(&dir).map_err(err)?;
         let mut replaced = vec![false; l.components.len()];
         let mut can_save = vec![false; l.components.len()];
         for (ci, name) in l.components.iter().enumerate() {
@@ -326,7 +320,7 @@ impl Runtime {
                 replaced[ci] = true;
             }
         }
-        let plan = Box::new(Plan::new(&system).map_err(err)?);
+        let plan = Arc::new(Plan::new(&system).map_err(err)?);
         let search = io.boolean(layout::SEARCH_INITIAL_SPEED as u32);
         let h = io.real(layout::COMMUNICATION_STEP as u32);
         let ctrl = plan.component("controller").map_err(err)?;
@@ -400,7 +394,7 @@ impl Runtime {
                     e.0
                 )
             })?;
-            let r = crashsim::study::resolve(&plan, &scenario).map_err(err)?;
+            let r = crashsim::study::resolve(&plan, &scenario, &mut Fmus).map_err(err)?;
             fmi2cs::context::info(&format!(
                 "initial-speed search: vehicle.v0 = {} m/s, vehicle.barrier_distance = {} m (impact at {} m/s, {} iterations)",
                 r.v0, r.barrier_distance, r.impact_speed, r.iterations
@@ -416,10 +410,8 @@ impl Runtime {
             input_derivatives: true,
         };
         let stop = fmi2cs::context::stop_time();
-        // SAFETY: the plan is boxed and owned by the runtime, never moved out or replaced, and the
-        // system that borrows it is dropped before it (`Drop for Runtime`).
-        let plan_ref: &'static Plan = unsafe { &*(plan.as_ref() as *const Plan) };
-        let mut sys = System::of_plan(plan_ref, &overrides, settings, stop).map_err(err)?;
+        let mut sys =
+            System::new(Arc::clone(&plan), &overrides, settings, stop, &mut Fmus).map_err(err)?;
         sys.initialize(start).map_err(err)?;
         let columns = l
             .outputs

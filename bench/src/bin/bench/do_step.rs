@@ -8,19 +8,16 @@ use crate::models::{
 use crate::report::{format_time, row_ratio, row_time, TIME_HEAD};
 use crate::{err, Res};
 use bench::stats::{measure, measure_pair, Config, Paired, Summary};
-use crashsim::fmu::{Fmu, Instance, Ty};
+use crashsim::engine::{Fmu, Instance, Ty};
 use fmi2cs::Model;
 use std::fmt::Write as _;
 use std::hint::black_box;
 use std::path::Path;
+use std::sync::Arc;
 
 /// One FMU through the C ABI: loaded from dist/<id>.fmu, instantiated, initialized.
-fn abi_instance<'a>(
-    fmu: &'a Fmu,
-    params: &[(&str, f64)],
-    inputs: &[(&str, f64)],
-) -> Res<Instance<'a>> {
-    let mut i = Instance::new(fmu, "bench", false)?;
+fn abi_instance(fmu: &Arc<Fmu>, params: &[(&str, f64)], inputs: &[(&str, f64)]) -> Res<Instance> {
+    let mut i = Instance::new(Arc::clone(fmu), "bench", false)?;
     i.setup_experiment(0.0, None)?;
     for (n, v) in params.iter().chain(inputs) {
         let var = fmu.var(n).ok_or_else(|| err(format!("no {n}")))?;
@@ -93,7 +90,7 @@ impl MasterBuf {
 /// model in-process, as interleaved pairs.
 fn abi_vs_model<M: Model>(
     cfg: &Config,
-    fmu: &Fmu,
+    fmu: &Arc<Fmu>,
     params: &[(&str, f64)],
     inputs: &[(&str, f64)],
     h: f64,
@@ -129,7 +126,7 @@ fn abi_vs(cfg: &Config, mut inst: Instance, h: f64, in_process: impl FnMut()) ->
 /// `master_step` with the given inputs, then `after` (e.g. input derivatives).
 fn master_measure(
     cfg: &Config,
-    fmu: &Fmu,
+    fmu: &Arc<Fmu>,
     params: &[(&str, f64)],
     inputs: &[(&str, f64)],
     ins: &[(u32, f64)],
@@ -207,7 +204,7 @@ impl Component {
     /// controller and the vehicle `Model::step` + `Model::outputs`, for the occupant
     /// `Occupant::advance` + `Occupant::outputs` with the same start motion and rate on both
     /// sides (what `OccupantFmu` calls).
-    fn pair(self, cfg: &Config, fmu: &Fmu, h: f64) -> Res<Paired> {
+    fn pair(self, cfg: &Config, fmu: &Arc<Fmu>, h: f64) -> Res<Paired> {
         match self {
             Component::Abs => abi_vs_model::<abs::Abs>(cfg, fmu, self.params(), self.inputs(), h),
             Component::Vehicle => {
@@ -250,7 +247,7 @@ impl Component {
 
     /// A master's whole step via the C ABI at the default step (the occupant's with its input
     /// derivatives set after each).
-    fn master(self, cfg: &Config, fmu: &Fmu, h: f64) -> Res<Option<Summary>> {
+    fn master(self, cfg: &Config, fmu: &Arc<Fmu>, h: f64) -> Res<Option<Summary>> {
         let (params, inputs, ins) = (self.params(), self.inputs(), self.master_inputs());
         match self {
             Component::Abs | Component::Vehicle => {
@@ -266,7 +263,7 @@ impl Component {
         }
     }
 
-    fn row(self, cfg: &Config, fmu: &Fmu, h: f64) -> Res<StepRow> {
+    fn row(self, cfg: &Config, fmu: &Arc<Fmu>, h: f64) -> Res<StepRow> {
         let p = self.pair(cfg, fmu, h)?;
         let physics = self.physics(cfg, h);
         let master = self.master(cfg, fmu, h)?;
@@ -283,9 +280,14 @@ impl Component {
 }
 
 pub fn section_do_step(md: &mut String, cfg: &Config, root: &Path) -> Res<Vec<StepRow>> {
-    let fmus: Vec<(Component, Fmu)> = Component::ALL
+    let fmus: Vec<(Component, Arc<Fmu>)> = Component::ALL
         .into_iter()
-        .map(|c| Ok((c, Fmu::load(&root.join(format!("dist/{}.fmu", c.id())))?)))
+        .map(|c| {
+            Ok((
+                c,
+                Arc::new(Fmu::load(&root.join(format!("dist/{}.fmu", c.id())))?),
+            ))
+        })
         .collect::<Res<_>>()?;
     let mut rows = Vec::new();
     for h in [1e-3, 1e-5] {
@@ -302,8 +304,8 @@ fn write_do_step(md: &mut String, rows: &[StepRow]) {
         "## 2. One `fmi2DoStep` through the C ABI vs the in-process loop for the same span\n\n",
     );
     md.push_str(
-        "C ABI: the packaged `dist/<id>.fmu` loaded by `crashsim::fmu::Fmu::load` (the `fmi` crate's \
-         importer, dlopen), `crashsim::fmu::Instance::do_step`. In-process: the same work without \
+        "C ABI: the packaged `dist/<id>.fmu` loaded by `crashsim::engine::Fmu::load` (the `fmi` crate's \
+         importer, dlopen), `crashsim::engine::Instance::do_step`. In-process: the same work without \
          the layer — `Model::step` + `Model::outputs` on `Abs` / `VehicleFmu`, \
          `Occupant::advance` + `Occupant::outputs` (what `OccupantFmu` calls). The two are \
          measured as interleaved pairs; the ratio is the median of the per-pair ratios.\n\n",

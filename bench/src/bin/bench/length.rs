@@ -5,8 +5,8 @@ use crate::report::format_time;
 use crate::study::StudyResult;
 use crate::{err, Res};
 use bench::stats::Summary;
-use crashsim::cosim::{self, Settings};
-use crashsim::scenario;
+use crashsim::engine::{self as cosim, Fmus, Refinement, Settings};
+use crashsim::study::scenario;
 use crashsim::study::{self, Outcome};
 use std::fmt::Write as _;
 use std::io::Write as _;
@@ -69,25 +69,32 @@ pub fn child_main(args: &[String]) -> Res<()> {
     let mut next_seg = 0.5;
     let t0 = Instant::now();
     let mut t_seg = t0;
-    cosim::run(&plan, &ov, settings, &mut |tt, row| {
-        line.clear();
-        line.push_str(num.debug(tt));
-        for &v in row {
-            if v.is_subnormal() {
-                subnormal += 1;
+    cosim::run(
+        &plan,
+        &ov,
+        settings,
+        Refinement::None,
+        &mut Fmus,
+        &mut |tt, row| {
+            line.clear();
+            line.push_str(num.debug(tt));
+            for &v in row {
+                if v.is_subnormal() {
+                    subnormal += 1;
+                }
+                line.push(',');
+                line.push_str(num.debug(v));
             }
-            line.push(',');
-            line.push_str(num.debug(v));
-        }
-        line.push('\n');
-        w.write_all(line.as_bytes())?;
-        if tt >= next_seg - 1e-9 {
-            segs.push(t_seg.elapsed().as_secs_f64());
-            t_seg = Instant::now();
-            next_seg += 0.5;
-        }
-        Ok(())
-    })?;
+            line.push('\n');
+            w.write_all(line.as_bytes())?;
+            if tt >= next_seg - 1e-9 {
+                segs.push(t_seg.elapsed().as_secs_f64());
+                t_seg = Instant::now();
+                next_seg += 0.5;
+            }
+            Ok(())
+        },
+    )?;
     w.flush()?;
     let secs = t0.elapsed().as_secs_f64();
     let seg_text: Vec<String> = segs.iter().map(|s| format!("{s:.5}")).collect();
@@ -155,7 +162,7 @@ pub fn section_length(md: &mut String, study: &StudyResult, reps: usize) -> Res<
     let _ = writeln!(
         md,
         "Case 2 (ABS) with its resolved v0 = {:.4} m/s and barrier (impact at 1.5 s), run by \
-         `crashsim::cosim::run` for 0.5, 0.8, 2 and 8 s of simulated time in a child process per \
+         `crashsim::engine::run` for 0.5, 0.8, 2 and 8 s of simulated time in a child process per \
          run (`bench --child-length`), every row streamed as CSV text to /dev/null. Peak RSS is the \
          child's `VmHWM` from /proc/self/status at the end. {reps} children per length.\n",
         case2.resolved.v0

@@ -5,8 +5,8 @@ use crate::report::{format_time, row_ratio, row_time, TIME_HEAD};
 use crate::{err, Res};
 use bench::mono::{self, Mono, Work};
 use bench::stats::Summary;
-use crashsim::cosim::Plan;
-use crashsim::scenario;
+use crashsim::engine::{Fmus, Plan};
+use crashsim::study::scenario;
 use crashsim::study::{self, Outcome};
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -32,7 +32,7 @@ fn measure_study(plan: &Plan, m: &Mono, runs: usize) -> Res<StudyResult> {
     let cosim_study = || -> Res<Vec<Outcome>> {
         paper
             .iter()
-            .map(|s| study::run_scenario(plan, s, None, None))
+            .map(|s| study::run(plan, s, &mut Fmus, study::Record::Peaks))
             .collect()
     };
     let mono_study = || -> Res<(Vec<Outcome>, Work)> {
@@ -44,7 +44,7 @@ fn measure_study(plan: &Plan, m: &Mono, runs: usize) -> Res<StudyResult> {
         Ok((o, w))
     };
     // Warm-up: the validation scenario on each side.
-    study::run_scenario(plan, &paper[0], None, None)?;
+    study::run(plan, &paper[0], &mut Fmus, study::Record::Peaks)?;
     mono::run_scenario(m, plan, &paper[0], &mut Work::default())?;
     let time_a = || -> Res<(f64, Vec<Outcome>)> {
         let t0 = Instant::now();
@@ -107,7 +107,7 @@ fn write_study(md: &mut String, res: &StudyResult) {
     md.push_str(TIME_HEAD);
     row_time(
         md,
-        "study, co-simulated (`crashsim::study::run_scenario`, FMUs via C ABI)",
+        "study, co-simulated (`crashsim::study::run`, FMUs via C ABI)",
         &res.cosim,
     );
     row_time(

@@ -1,6 +1,6 @@
 //! Scenarios: what one run of the study is, as JSON (serde_json), with the paper's as defaults.
 
-use crate::ssd::Value;
+use crate::engine::Value;
 use crate::Error;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -220,8 +220,8 @@ pub fn check_unique_ids(list: &[Scenario]) -> Result<(), Error> {
 }
 
 /// A JSON parameter value as the type of the FMU variable it goes to.
-pub fn typed(v: &serde_json::Value, ty: crate::fmu::Ty, what: &str) -> Result<Value, Error> {
-    use crate::fmu::Ty;
+pub fn typed(v: &serde_json::Value, ty: crate::engine::Ty, what: &str) -> Result<Value, Error> {
+    use crate::engine::Ty;
     match (ty, v) {
         (Ty::Real, serde_json::Value::Number(n)) => Ok(Value::Real(n.as_f64().unwrap_or(f64::NAN))),
         (Ty::Integer, serde_json::Value::Number(n))

@@ -1,16 +1,19 @@
-//! What the co-simulation algorithm ([`crate::cosim`]) drives: a [`Unit`], one component of a
-//! run, with the FMI 2.0 Co-Simulation calls the algorithm makes and nothing else.
+//! What the co-simulation algorithm ([`super::run`]) drives: a [`Unit`], one component of a
+//! run, with the FMI 2.0 Co-Simulation calls the algorithm makes and nothing else, and the one
+//! seam that makes them, [`Units`].
 //!
-//! An FMU instance through the C ABI ([`crate::fmu::Instance`]) is one; a model called
-//! in-process (the monolithic benchmark, `bench::mono`) is another. Both run under the same
-//! [`crate::cosim::run_units`], so they get the same calls with the same values in the same
-//! order.
+//! An FMU instance through the C ABI ([`super::Instance`], made by [`Fmus`]) is one; a model
+//! called in-process (the monolithic benchmark, `bench::mono`) is another; an instance that
+//! records each call for the study's worker processes is a third. All run under the same
+//! [`super::run`], so they get the same calls with the same values in the same order.
 //!
 //! Value references, types and conventions are those of FMI 2.0: Integers are `i32`, Booleans
 //! `fmi2Boolean` (`i32`, 0 = false), input derivatives come with their orders.
 
-use crate::fmu::Instance;
+use super::instance::Instance;
+use super::plan::Plan;
 use crate::Error;
+use std::sync::Arc;
 
 /// One component of a run, from instantiation (done by whoever makes the unit) to
 /// termination. The algorithm calls, in this order: [`Unit::setup_experiment`], the parameter
@@ -21,7 +24,7 @@ pub trait Unit {
     /// `fmi2SetupExperiment` without tolerance.
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error>;
     /// The unit's state as bytes (`fmi2GetFMUstate` and `fmi2SerializeFMUstate`), for a master
-    /// that keeps states apart from the unit ([`crate::cosim::System::save`]); a unit that cannot
+    /// that keeps states apart from the unit ([`super::System::save`]); a unit that cannot
     /// says so.
     fn serialize_state(&mut self) -> Result<Vec<u8>, Error> {
         Err(Error::new("this unit cannot serialize its state"))
@@ -69,10 +72,31 @@ pub trait Unit {
     }
 }
 
+/// Makes the units of a run: the unit of component `i` of `plan` (the system's, or a plan
+/// [`Plan::restricted`] to some of its components), freshly instantiated. The one seam between
+/// the algorithm and what it drives.
+pub trait Units {
+    fn make(&mut self, plan: &Plan, i: usize) -> Result<Box<dyn Unit>, Error>;
+}
+
+/// The plan's FMUs, instantiated through the C ABI under their component names.
+pub struct Fmus;
+
+impl Units for Fmus {
+    fn make(&mut self, plan: &Plan, i: usize) -> Result<Box<dyn Unit>, Error> {
+        Ok(Box::new(Instance::new(
+            Arc::clone(&plan.fmus[i]),
+            &plan.names[i],
+            false,
+        )?))
+    }
+}
+
 /// The [`Unit`] methods that a wrapper passes on one to one, written once: each expands to
 /// `$via!(self, Call, method(arguments))`, where `Call` is the method's
-/// [`crate::isolate::Call`] variant name (a trace records it). `setup_experiment`,
+/// `Call` variant name of the worker processes' call record (a trace records it). `setup_experiment`,
 /// `do_step` and the FMU-state calls are left to each impl.
+#[macro_export]
 macro_rules! unit_calls {
     ($via:ident) => {
         fn enter_initialization_mode(&mut self) -> Result<(), $crate::Error> {
@@ -116,7 +140,6 @@ macro_rules! unit_calls {
         }
     };
 }
-pub(crate) use unit_calls;
 
 /// An instance's own method of the same name.
 macro_rules! instance_call {
@@ -126,7 +149,7 @@ macro_rules! instance_call {
 }
 
 /// An FMU instance is a unit: each call is the FMI call of the same name, through the C ABI.
-impl Unit for Instance<'_> {
+impl Unit for Instance {
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
         Instance::setup_experiment(self, start, stop)
     }
