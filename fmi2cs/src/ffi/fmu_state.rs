@@ -1,0 +1,213 @@
+//! FMU states: get, set, free, serialize, deserialize (each state a registered pointer), and
+//! directional derivatives (not provided).
+
+use super::*;
+
+fn register_state<M: Model>(snap: Snapshot<M>) -> fmi2FMUstate {
+    let p = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+    registry()
+        .states
+        .lock()
+        .expect("registry")
+        .insert(p as usize);
+    p
+}
+
+fn state_is_live(s: fmi2FMUstate) -> bool {
+    !s.is_null()
+        && registry()
+            .states
+            .lock()
+            .map(|r| r.contains(&(s as usize)))
+            .unwrap_or(false)
+}
+
+/// # Safety
+/// `state` must be NULL or point to writable storage for one pointer.
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetFMUstate", |inst| {
+        if state.is_null() {
+            return inst.error("fmi2GetFMUstate: FMUstate pointer is NULL");
+        }
+        let snap = match inst.get_fmu_state() {
+            Ok(s) => s,
+            Err(e) => return e,
+        };
+        let existing = *state;
+        if !existing.is_null() {
+            if !state_is_live(existing) {
+                return inst.error(
+                    "fmi2GetFMUstate: *FMUstate is neither NULL nor a live FMU state of this FMU",
+                );
+            }
+            // Overwrite the state in place, as the standard allows.
+            *(existing as *mut Snapshot<M>) = snap;
+        } else {
+            *state = register_state(snap);
+        }
+        fmi2Status::fmi2OK
+    })
+}
+
+pub fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetFMUstate", |inst| {
+        if !state_is_live(state) {
+            return inst.error(
+                "fmi2SetFMUstate: FMUstate is NULL, freed, or not an FMU state of this FMU",
+            );
+        }
+        // SAFETY: registered, so it is a live Box<Snapshot<M>>.
+        let snap = unsafe { &*(state as *const Snapshot<M>) };
+        status(inst.set_fmu_state(snap))
+    })
+}
+
+/// # Safety
+/// `state` must be NULL or point to a pointer.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance::<M>(c, "fmi2FreeFMUstate", |inst| {
+        if let Err(e) = inst.check_state("fmi2FreeFMUstate", allowed::FREE_FMU_STATE) {
+            return e;
+        }
+        if state.is_null() || (*state).is_null() {
+            return fmi2Status::fmi2OK; // nothing to free
+        }
+        let p = *state;
+        let removed = registry()
+            .states
+            .lock()
+            .map(|mut r| {
+                let removed = r.remove(&(p as usize));
+                if r.is_empty() {
+                    r.shrink_to_fit(); // as in free_instance
+                }
+                removed
+            })
+            .unwrap_or(false);
+        if !removed {
+            return inst
+                .error("fmi2FreeFMUstate: FMUstate is not a live FMU state (already freed?)");
+        }
+        drop(Box::from_raw(p as *mut Snapshot<M>));
+        *state = std::ptr::null_mut();
+        fmi2Status::fmi2OK
+    })
+}
+
+fn state_bytes<M: Model>(
+    inst: &Instance<M>,
+    call: &str,
+    state: fmi2FMUstate,
+) -> Result<Vec<u8>, fmi2Status> {
+    inst.check_state(call, allowed::SERIALIZE)?;
+    if !state_is_live(state) {
+        return Err(inst.error(&format!(
+            "{call}: FMUstate is NULL, freed, or not an FMU state of this FMU"
+        )));
+    }
+    // SAFETY: registered, so it is a live Box<Snapshot<M>>.
+    let bytes = serialize_state(unsafe { &*(state as *const Snapshot<M>) });
+    // JSON has no NaN or infinity (serde_json writes them as `null`), so a state holding one
+    // (e.g. taken in Error after the model diverged) would serialize into a buffer that
+    // fmi2DeSerializeFMUstate cannot read. Refuse it here instead of handing out such a buffer.
+    if let Err(e) = deserialize_state::<M>(&bytes) {
+        return Err(inst.error(&format!(
+            "{call}: this FMU state cannot be serialized: it holds a value that is not a finite number (NaN or infinite, e.g. after a failed step) ({e}); fmi2GetFMUstate/fmi2SetFMUstate work for it"
+        )));
+    }
+    Ok(bytes)
+}
+
+/// # Safety
+/// `size` must be NULL or writable.
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SerializedFMUstateSize", |inst| {
+        let call = "fmi2SerializedFMUstateSize";
+        if size.is_null() {
+            return inst.error(&format!("{call}: size pointer is NULL"));
+        }
+        match state_bytes(inst, call, state) {
+            Ok(b) => {
+                *size = b.len();
+                fmi2Status::fmi2OK
+            }
+            Err(e) => e,
+        }
+    })
+}
+
+/// # Safety
+/// `bytes` must point to `size` writable bytes.
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SerializeFMUstate", |inst| {
+        let call = "fmi2SerializeFMUstate";
+        let b = match state_bytes(inst, call, state) {
+            Ok(b) => b,
+            Err(e) => return e,
+        };
+        if size < b.len() {
+            return inst.error(&format!(
+                "{call}: buffer of {size} bytes is smaller than the {} needed",
+                b.len()
+            ));
+        }
+        let out = match slice_mut(inst, call, "serializedState", bytes as *mut u8, b.len()) {
+            Ok(s) => s,
+            Err(e) => return e,
+        };
+        out.copy_from_slice(&b);
+        fmi2Status::fmi2OK
+    })
+}
+
+/// # Safety
+/// `bytes` must point to `size` readable bytes; `state` must be writable.
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2DeSerializeFMUstate", |inst| {
+        let call = "fmi2DeSerializeFMUstate";
+        if let Err(e) = inst.check_state(call, allowed::SERIALIZE) {
+            return e;
+        }
+        if state.is_null() {
+            return inst.error(&format!("{call}: FMUstate pointer is NULL"));
+        }
+        let data = match slice(inst, call, "serializedState", bytes as *const u8, size) {
+            Ok(s) => s,
+            Err(e) => return e,
+        };
+        match deserialize_state::<M>(data) {
+            Ok(snap) => {
+                *state = register_state(snap);
+                fmi2Status::fmi2OK
+            }
+            Err(e) => inst.error(&format!("{call}: {e}")),
+        }
+    })
+}
+
+/// Directional derivatives are not provided (`providesDirectionalDerivative="false"`).
+pub fn get_directional_derivative<M: Model>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetDirectionalDerivative", |inst| {
+        let call = "fmi2GetDirectionalDerivative";
+        if let Err(e) = inst.check_state(call, allowed::DIRECTIONAL) {
+            return e;
+        }
+        inst.error(&format!(
+            "{call}: not provided by this FMU (providesDirectionalDerivative=\"false\")"
+        ))
+    })
+}

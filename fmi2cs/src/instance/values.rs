@@ -1,0 +1,141 @@
+//! Getting and setting values: value-reference, type, causality, NaN and range checks.
+
+use super::{allowed, CallResult, Instance, State};
+use crate::vars::{Causality, VarType, Variable};
+use crate::{Model, ValueRef};
+
+impl<M: Model> Instance<M> {
+    // ---- get and set -------------------------------------------------------------------------
+
+    fn variable(&self, call: &str, vr: ValueRef, ty: VarType) -> CallResult<&'static Variable> {
+        let table = M::variables();
+        match table.get(vr as usize) {
+            Some(v) if v.ty == ty => Ok(v),
+            Some(v) => Err(self.error(&format!(
+                "{call}: value reference {vr} is {} of type {}, not {}",
+                v.name,
+                v.ty.as_str(),
+                ty.as_str()
+            ))),
+            None => Err(self.error(&format!(
+                "{call}: unknown value reference {vr} (this FMU has 0..{})",
+                table.len().saturating_sub(1)
+            ))),
+        }
+    }
+
+    /// During initialization, outputs are calculated from the current parameters and inputs.
+    fn refresh_initial_outputs(&mut self, call: &str) -> CallResult {
+        if self.snap.state == State::InitializationMode {
+            let model = self.build_model(call)?;
+            model.outputs(&mut self.snap.io);
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetReal` / `fmi2GetInteger` / `fmi2GetBoolean`: values go to `out` through `put`.
+    pub fn get(
+        &mut self,
+        call: &str,
+        ty: VarType,
+        vrs: &[ValueRef],
+        mut put: impl FnMut(usize, f64),
+    ) -> CallResult {
+        self.check_state(call, allowed::GET)?;
+        let mut reads_calculated = false;
+        for &vr in vrs {
+            let var = self.variable(call, vr, ty)?;
+            reads_calculated |= matches!(
+                var.causality,
+                Causality::Output | Causality::CalculatedParameter
+            );
+        }
+        if reads_calculated {
+            self.refresh_initial_outputs(call)?;
+        }
+        for (i, &vr) in vrs.iter().enumerate() {
+            put(i, self.snap.io.raw(vr as usize));
+        }
+        Ok(())
+    }
+
+    /// `fmi2SetReal` / `fmi2SetInteger` / `fmi2SetBoolean`. All values are checked before any is
+    /// written, so a refused call leaves every value as it was.
+    pub fn set(&mut self, call: &str, ty: VarType, vrs: &[ValueRef], values: &[f64]) -> CallResult {
+        self.check_state(call, allowed::SET)?;
+        let after_init = self.snap.state == State::StepComplete;
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let var = self.variable(call, vr, ty)?;
+            if !var.settable(after_init) {
+                let why = match (var.causality, var.variability) {
+                    (_, crate::Variability::Constant) => "it is a constant".to_string(),
+                    (Causality::Parameter, _) => format!(
+                        "it is a {} parameter and the instance is in state {} (set parameters before fmi2ExitInitializationMode)",
+                        var.variability.as_str(),
+                        self.snap.state.name()
+                    ),
+                    (c, _) => format!("its causality is {}", c.as_str()),
+                };
+                return Err(
+                    self.error(&format!("{call}: cannot set {} (vr {vr}): {why}", var.name))
+                );
+            }
+            if !value.is_finite() {
+                return Err(self.error(&format!(
+                    "{call}: {} = {value} is not a finite number",
+                    var.name
+                )));
+            }
+            if var.causality == Causality::Input {
+                if let Err(e) = var.check_range(value) {
+                    return Err(self.error(&format!("{call}: {e}")));
+                }
+            }
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.snap.io.set_raw(vr as usize, value);
+        }
+        Ok(())
+    }
+
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[ValueRef],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult {
+        let call = "fmi2SetRealInputDerivatives";
+        self.check_state(call, allowed::SET_INPUT_DERIVATIVES)?;
+        if !M::info().can_interpolate_inputs && !vrs.is_empty() {
+            return Err(self.error(&format!(
+                "{call}: this FMU does not interpolate inputs (canInterpolateInputs=\"false\")"
+            )));
+        }
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let var = self.variable(call, vr, VarType::Real)?;
+            if var.causality != Causality::Input {
+                return Err(self.error(&format!(
+                    "{call}: {} (vr {vr}) is not an input (causality {})",
+                    var.name,
+                    var.causality.as_str()
+                )));
+            }
+            if order != 1 {
+                return Err(self.error(&format!(
+                    "{call}: derivative order {order} for {} is not supported (only order 1)",
+                    var.name
+                )));
+            }
+            if !value.is_finite() {
+                return Err(self.error(&format!(
+                    "{call}: derivative of {} = {value} is not finite",
+                    var.name
+                )));
+            }
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.snap.io.set_derivative(vr as usize, value);
+        }
+        Ok(())
+    }
+}
