@@ -1,0 +1,138 @@
+//! FMU states of an instance, and reading and forging serialized states.
+
+use crate::{FmuState, Inst, ERROR, OK};
+use std::ffi::c_char;
+
+impl Inst {
+    pub fn get_state(&self) -> (i32, FmuState) {
+        let mut s: FmuState = std::ptr::null_mut();
+        let st = unsafe { (self.f().get_fmu_state)(self.c, &mut s) };
+        (st, s)
+    }
+    pub fn set_state(&mut self, s: FmuState) -> i32 {
+        unsafe { (self.f().set_fmu_state)(self.c, s) }
+    }
+    pub fn free_state(&self, s: &mut FmuState) -> i32 {
+        unsafe { (self.f().free_fmu_state)(self.c, s) }
+    }
+    pub fn serialize(&self, s: FmuState) -> (i32, Vec<u8>) {
+        let mut n = 0usize;
+        let st = unsafe { (self.f().serialized_fmu_state_size)(self.c, s, &mut n) };
+        if st != OK {
+            return (st, Vec::new());
+        }
+        let mut buf = vec![0u8; n];
+        let st = unsafe {
+            (self.f().serialize_fmu_state)(self.c, s, buf.as_mut_ptr() as *mut c_char, n)
+        };
+        (st, buf)
+    }
+    pub fn deserialize(&self, bytes: &[u8]) -> (i32, FmuState) {
+        let mut s: FmuState = std::ptr::null_mut();
+        let st = unsafe {
+            (self.f().deserialize_fmu_state)(
+                self.c,
+                bytes.as_ptr() as *const c_char,
+                bytes.len(),
+                &mut s,
+            )
+        };
+        (st, s)
+    }
+
+    /// The instance's complete observable state as a serialized FMU state (get, serialize,
+    /// free); `None` if any of the three calls is refused (for example in Fatal).
+    pub fn snapshot(&self) -> Option<Vec<u8>> {
+        let (st, mut s) = self.get_state();
+        if st != OK {
+            return None;
+        }
+        let (st2, bytes) = self.serialize(s);
+        let st3 = self.free_state(&mut s);
+        (st2 == OK && st3 == OK).then_some(bytes)
+    }
+
+    /// Everything observable about the instance, to check that a refused call changed nothing:
+    /// the serialized FMU state, or (where it cannot be serialized) the state name and every
+    /// variable's value read back.
+    pub fn fingerprint(&self) -> Option<Vec<u8>> {
+        if let Some(b) = self.snapshot() {
+            return Some(b);
+        }
+        let (st, s) = self.get_state();
+        if st != OK {
+            return None;
+        }
+        let mut s = s;
+        self.free_state(&mut s);
+        let mut out = Vec::new();
+        for v in &self.md().vars {
+            out.extend_from_slice(&self.read_bits(v).1.to_le_bytes());
+        }
+        Some(out)
+    }
+
+    /// The state-machine state recorded in the serialized FMU state (`"snapshot":{"state":..}`).
+    /// Where the FMU state cannot be serialized (it holds NaN), the state is read from the
+    /// refusal of fmi2CancelStep, which is never allowed in a synchronous FMU and names the
+    /// state ("illegal call sequence: fmi2CancelStep in state X"); that record is dropped again.
+    pub fn machine_state(&self) -> Option<String> {
+        if let Some(s) = self.snapshot().and_then(|b| snapshot_state(&b)) {
+            return Some(s);
+        }
+        let saved = self.log.take();
+        let st = unsafe { (self.f().cancel_step)(self.c) };
+        let probe = self.log.take();
+        self.log
+            .records
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .extend(saved);
+        if st != ERROR {
+            return None;
+        }
+        let key = "illegal call sequence: fmi2CancelStep in state ";
+        probe.iter().find_map(|r| {
+            r.message
+                .find(key)
+                .map(|i| r.message[i + key.len()..].to_string())
+        })
+    }
+}
+
+impl Drop for Inst {
+    fn drop(&mut self) {
+        self.free();
+    }
+}
+
+/// The state name inside a serialized FMU state of fmi2cs.
+pub fn snapshot_state(bytes: &[u8]) -> Option<String> {
+    let text = std::str::from_utf8(bytes).ok()?;
+    let key = "\"snapshot\":{\"state\":\"";
+    let i = text.find(key)? + key.len();
+    let j = text[i..].find('"')? + i;
+    Some(text[i..j].to_string())
+}
+
+/// Rewrites the state-machine state inside a serialized FMU state and fixes its checksum (the
+/// FNV-1a 128 of the snapshot's JSON text). Used to reach the Error state for an FMU whose model
+/// cannot fail (abs): the result is exactly the buffer the FMU would have written in Error.
+pub fn forge_state(bytes: &[u8], new_state: &str) -> Vec<u8> {
+    let text = std::str::from_utf8(bytes).expect("UTF-8 FMU state");
+    let key = "\"snapshot\":";
+    let i = text.find(key).expect("no snapshot") + key.len();
+    let snap = &text[i..text.len() - 1];
+    let old = snapshot_state(bytes).unwrap();
+    let snap = snap.replacen(
+        &format!("{{\"state\":\"{old}\""),
+        &format!("{{\"state\":\"{new_state}\""),
+        1,
+    );
+    let ck = fmi2cs::xml::fnv128(&snap);
+    let head = &text[..i];
+    let ck_key = "\"checksum\":\"";
+    let a = head.find(ck_key).unwrap() + ck_key.len();
+    let b = head[a..].find('"').unwrap() + a;
+    format!("{}{}{}{}}}", &head[..a], ck, &head[b..], snap).into_bytes()
+}

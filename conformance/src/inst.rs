@@ -1,0 +1,334 @@
+//! Instances: instantiation and the life-cycle and value calls, raw statuses.
+
+use crate::*;
+use std::ffi::{c_void, CString};
+use std::sync::{Arc, RwLock};
+
+static INSTANTIATE: RwLock<()> = RwLock::new(());
+
+/// Runs `f` while no other thread of this process instantiates (see the crate docs).
+pub fn exclusive<R>(f: impl FnOnce() -> R) -> R {
+    let _g = INSTANTIATE.write().unwrap_or_else(|e| e.into_inner());
+    f()
+}
+
+/// The `fmuResourceLocation` an instance of FMU `id` gets: the `resources/` folder build.sh staged
+/// for it (`target/fmu-stage/<id>/resources/`, where a system FMU such as crash.fmu finds the
+/// FMUs it holds), else `dist/` (the FMUs of `fmus.txt` read nothing from it).
+pub fn resource_location(id: &str) -> String {
+    let staged = workspace_root().join(format!("target/fmu-stage/{id}/resources"));
+    let dir = if staged.is_dir() {
+        staged
+    } else {
+        workspace_root().join("dist")
+    };
+    format!("file://{}/", dir.display())
+}
+
+/// How to call `fmi2Instantiate`.
+#[derive(Clone, Debug)]
+pub struct InstantiateArgs {
+    pub name: Option<Vec<u8>>,
+    pub fmu_type: i32,
+    pub guid: Option<String>,
+    pub resource_location: Option<String>,
+    pub with_callbacks: bool,
+    pub with_logger: bool,
+    pub logging_on: bool,
+    /// Sets `FMI2CS_TEST_PANIC` to `FUNCTION@NAME` (this function, for this instance's name only)
+    /// for the duration of the call: instances that a system FMU creates meanwhile, in another
+    /// test's thread, carry other names and do not take the hook.
+    pub panic_in: Option<String>,
+}
+
+impl InstantiateArgs {
+    pub fn new(fmu: &Fmu, name: &str) -> Self {
+        InstantiateArgs {
+            name: Some(name.as_bytes().to_vec()),
+            fmu_type: CO_SIMULATION,
+            guid: Some(fmu.md.guid.clone()),
+            resource_location: Some(resource_location(fmu.id)),
+            with_callbacks: true,
+            with_logger: true,
+            logging_on: false,
+            panic_in: None,
+        }
+    }
+}
+
+/// One FMU instance with a capturing logger. Dropping it frees the instance.
+pub struct Inst {
+    pub fmu: &'static Fmu,
+    pub c: Component,
+    pub log: Arc<LogSink>,
+    pub name: Vec<u8>,
+    /// The FMU's time as this importer tracks it (start time, plus every accepted step).
+    pub t: f64,
+    freed: bool,
+    _cb: Box<Callbacks>,
+}
+
+// SAFETY: the standard allows an instance to be used from any one thread at a time.
+unsafe impl Send for Inst {}
+
+impl Inst {
+    /// `fmi2Instantiate` with the given arguments; `Err` carries what was logged.
+    pub fn try_new(fmu: &'static Fmu, a: &InstantiateArgs) -> Result<Inst, Vec<Record>> {
+        let log = Arc::new(LogSink::default());
+        let cb = Box::new(Callbacks {
+            logger: if a.with_logger {
+                Some(capture_logger)
+            } else {
+                None
+            },
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: Arc::as_ptr(&log) as *mut c_void,
+        });
+        let name = a
+            .name
+            .clone()
+            .map(|n| CString::new(n).expect("name without NUL"));
+        let guid = a.guid.clone().map(|g| CString::new(g).unwrap());
+        let res = a
+            .resource_location
+            .clone()
+            .map(|r| CString::new(r).unwrap());
+        let p = |s: &Option<CString>| s.as_ref().map_or(std::ptr::null(), |s| s.as_ptr());
+        let call = || unsafe {
+            (fmu.f.instantiate)(
+                p(&name),
+                a.fmu_type,
+                p(&guid),
+                p(&res),
+                if a.with_callbacks {
+                    &*cb as *const Callbacks
+                } else {
+                    std::ptr::null()
+                },
+                0,
+                a.logging_on as i32,
+            )
+        };
+        let c = match &a.panic_in {
+            None => {
+                let _g = INSTANTIATE.read().unwrap_or_else(|e| e.into_inner());
+                call()
+            }
+            Some(func) => exclusive(|| {
+                let name = String::from_utf8_lossy(a.name.as_deref().unwrap_or_default());
+                std::env::set_var("FMI2CS_TEST_PANIC", format!("{func}@{name}"));
+                let c = call();
+                std::env::remove_var("FMI2CS_TEST_PANIC");
+                c
+            }),
+        };
+        if c.is_null() {
+            return Err(log.records());
+        }
+        Ok(Inst {
+            fmu,
+            c,
+            log,
+            name: a.name.clone().unwrap_or_default(),
+            t: fmu.md.start_time,
+            freed: false,
+            _cb: cb,
+        })
+    }
+
+    /// A new instance (panics if `fmi2Instantiate` returns NULL).
+    pub fn new(fmu: &'static Fmu, name: &str) -> Inst {
+        Inst::try_new(fmu, &InstantiateArgs::new(fmu, name))
+            .unwrap_or_else(|log| panic!("{}: fmi2Instantiate returned NULL: {log:?}", fmu.id))
+    }
+
+    /// A new instance whose model panics on purpose in `function` (`FMI2CS_TEST_PANIC`).
+    pub fn with_panic(fmu: &'static Fmu, name: &str, function: &str) -> Inst {
+        let mut a = InstantiateArgs::new(fmu, name);
+        a.panic_in = Some(function.to_string());
+        Inst::try_new(fmu, &a).expect("fmi2Instantiate returned NULL")
+    }
+
+    pub fn f(&self) -> &'static Fns {
+        &self.fmu.f
+    }
+
+    pub fn md(&self) -> &'static ModelDescription {
+        &self.fmu.md
+    }
+
+    /// `fmi2FreeInstance` (once; a second call of this method does nothing).
+    pub fn free(&mut self) {
+        if !self.freed {
+            unsafe { (self.fmu.f.free_instance)(self.c) };
+            self.freed = true;
+        }
+    }
+
+    /// Marks the instance as freed without calling the FMU (after a test freed it by hand).
+    pub fn forget(&mut self) {
+        self.freed = true;
+    }
+
+    // -- life cycle --
+
+    pub fn setup(&mut self, stop: Option<f64>) -> i32 {
+        let start = self.md().start_time;
+        let st = unsafe {
+            (self.f().setup_experiment)(
+                self.c,
+                0,
+                0.0,
+                start,
+                stop.is_some() as i32,
+                stop.unwrap_or(0.0),
+            )
+        };
+        if st == OK {
+            self.t = start;
+        }
+        st
+    }
+    pub fn enter_init(&mut self) -> i32 {
+        unsafe { (self.f().enter_initialization_mode)(self.c) }
+    }
+    pub fn exit_init(&mut self) -> i32 {
+        unsafe { (self.f().exit_initialization_mode)(self.c) }
+    }
+    pub fn terminate(&mut self) -> i32 {
+        unsafe { (self.f().terminate)(self.c) }
+    }
+    pub fn reset(&mut self) -> i32 {
+        let st = unsafe { (self.f().reset)(self.c) };
+        if st == OK {
+            self.t = self.md().start_time;
+        }
+        st
+    }
+    /// setupExperiment (without stop time), enter and exit initialization; all must be OK.
+    pub fn init(&mut self) -> &mut Self {
+        for (what, st) in [
+            ("fmi2SetupExperiment", self.setup(None)),
+            ("fmi2EnterInitializationMode", self.enter_init()),
+            ("fmi2ExitInitializationMode", self.exit_init()),
+        ] {
+            assert_eq!(st, OK, "{}: {what}: {}", self.fmu.id, self.log.text());
+        }
+        self
+    }
+    pub fn do_step(&mut self, t: f64, h: f64) -> i32 {
+        let st = unsafe { (self.f().do_step)(self.c, t, h, 1) };
+        if st == OK {
+            self.t = t + h;
+        }
+        st
+    }
+    /// A step from the tracked time; must be OK.
+    pub fn step_ok(&mut self, h: f64) {
+        let t = self.t;
+        let st = self.do_step(t, h);
+        assert_eq!(
+            st,
+            OK,
+            "{}: fmi2DoStep({t}, {h}): {}",
+            self.fmu.id,
+            self.log.text()
+        );
+    }
+
+    // -- values --
+
+    pub fn get_real(&self, vrs: &[Vr]) -> (i32, Vec<f64>) {
+        let mut v = vec![0.0; vrs.len()];
+        let st = unsafe { (self.f().get_real)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        (st, v)
+    }
+    pub fn get_integer(&self, vrs: &[Vr]) -> (i32, Vec<i32>) {
+        let mut v = vec![0; vrs.len()];
+        let st = unsafe { (self.f().get_integer)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        (st, v)
+    }
+    pub fn get_boolean(&self, vrs: &[Vr]) -> (i32, Vec<i32>) {
+        let mut v = vec![0; vrs.len()];
+        let st = unsafe { (self.f().get_boolean)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        (st, v)
+    }
+    pub fn set_real(&mut self, vrs: &[Vr], vals: &[f64]) -> i32 {
+        assert_eq!(vrs.len(), vals.len());
+        unsafe { (self.f().set_real)(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
+    }
+    pub fn set_integer(&mut self, vrs: &[Vr], vals: &[i32]) -> i32 {
+        assert_eq!(vrs.len(), vals.len());
+        unsafe { (self.f().set_integer)(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
+    }
+    pub fn set_boolean(&mut self, vrs: &[Vr], vals: &[i32]) -> i32 {
+        assert_eq!(vrs.len(), vals.len());
+        unsafe { (self.f().set_boolean)(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
+    }
+    /// Sets a variable by name from an f64 (converted to the variable's type).
+    pub fn set_by_name(&mut self, name: &str, value: f64) -> i32 {
+        let v = self
+            .md()
+            .vars
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("no variable {name}"));
+        match v.ty {
+            VarType::Real => self.set_real(&[v.vr], &[value]),
+            VarType::Integer => self.set_integer(&[v.vr], &[value as i32]),
+            VarType::Boolean => self.set_boolean(&[v.vr], &[(value != 0.0) as i32]),
+        }
+    }
+
+    /// Reads one variable with the Get function of its type: the status and the value as an
+    /// IEEE-754 bit pattern (Integers and Booleans widened as unsigned 32-bit numbers).
+    pub fn read_bits(&self, v: &Var) -> (i32, u64) {
+        match v.ty {
+            VarType::Real => {
+                let (st, x) = self.get_real(&[v.vr]);
+                (st, x[0].to_bits())
+            }
+            VarType::Integer => {
+                let (st, x) = self.get_integer(&[v.vr]);
+                (st, x[0] as u32 as u64)
+            }
+            VarType::Boolean => {
+                let (st, x) = self.get_boolean(&[v.vr]);
+                (st, x[0] as u32 as u64)
+            }
+        }
+    }
+
+    /// Every output, as IEEE-754 bit patterns (Integers and Booleans widened), for bit-identical
+    /// comparisons. Panics unless the reads return OK.
+    pub fn outputs_bits(&self) -> Vec<u64> {
+        self.md()
+            .outputs()
+            .map(|v| {
+                let (st, b) = self.read_bits(v);
+                assert_eq!(st, OK, "{}: {}", v.name, self.log.text());
+                b
+            })
+            .collect()
+    }
+
+    /// Sets every Real input to the deterministic test signal for step `k` (see [`signal`]).
+    pub fn drive_inputs(&mut self, k: usize) {
+        let md = self.md();
+        let (vrs, vals): (Vec<Vr>, Vec<f64>) = md
+            .inputs(VarType::Real)
+            .enumerate()
+            .map(|(i, v)| (v.vr, signal(md, v, i, k)))
+            .unzip();
+        let st = self.set_real(&vrs, &vals);
+        assert_eq!(
+            st,
+            OK,
+            "{}: setting inputs: {}",
+            self.fmu.id,
+            self.log.text()
+        );
+    }
+}

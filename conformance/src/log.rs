@@ -1,0 +1,98 @@
+//! Logging: the capturing logger and what it keeps.
+
+use crate::status_name;
+use std::ffi::{c_char, c_void, CStr};
+use std::sync::Mutex;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Record {
+    /// The instance name exactly as the FMU passed it (raw bytes).
+    pub instance: Vec<u8>,
+    pub status: i32,
+    pub category: String,
+    pub message: String,
+}
+
+impl std::fmt::Display for Record {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "[{}] {} {}: {}",
+            String::from_utf8_lossy(&self.instance),
+            status_name(self.status),
+            self.category,
+            self.message
+        )
+    }
+}
+
+/// Where one instance's log messages go (its address is the `componentEnvironment`).
+#[derive(Default, Debug)]
+pub struct LogSink {
+    pub(crate) records: Mutex<Vec<Record>>,
+}
+
+impl LogSink {
+    pub fn records(&self) -> Vec<Record> {
+        self.records
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .clone()
+    }
+    pub fn clear(&self) {
+        self.records
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .clear();
+    }
+    pub fn take(&self) -> Vec<Record> {
+        std::mem::take(&mut *self.records.lock().unwrap_or_else(|e| e.into_inner()))
+    }
+    pub fn text(&self) -> String {
+        let r = self.records();
+        if r.is_empty() {
+            return "(nothing logged)".into();
+        }
+        r.iter()
+            .map(|r| r.to_string())
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+    /// The first record whose message contains every fragment.
+    pub fn find(&self, fragments: &[&str]) -> Option<Record> {
+        self.records()
+            .into_iter()
+            .find(|r| fragments.iter().all(|f| r.message.contains(f)))
+    }
+}
+
+unsafe fn cstr_bytes(p: *const c_char) -> Vec<u8> {
+    if p.is_null() {
+        b"(NULL)".to_vec()
+    } else {
+        CStr::from_ptr(p).to_bytes().to_vec()
+    }
+}
+
+/// The logger given to every instance. Never panics (a panic here would abort: it is `extern "C"`).
+pub unsafe extern "C" fn capture_logger(
+    env: *mut c_void,
+    instance: *const c_char,
+    status: i32,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    if env.is_null() {
+        return;
+    }
+    let sink = &*(env as *const LogSink);
+    let rec = Record {
+        instance: cstr_bytes(instance),
+        status,
+        category: String::from_utf8_lossy(&cstr_bytes(category)).into_owned(),
+        message: String::from_utf8_lossy(&cstr_bytes(message)).replace("%%", "%"),
+    };
+    if let Ok(mut r) = sink.records.lock() {
+        r.push(rec);
+    }
+}
