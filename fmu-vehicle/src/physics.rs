@@ -4,14 +4,25 @@
 //!
 //! Plain Rust, no FFI; the FMI layer wraps [`Vehicle`]. See the crate README for the
 //! equations as implemented and the deviations from the printed ones.
+//!
+//! Files: `params` ([`VehicleParams`] and their checks), `rail` (the rails' force-deflection
+//! curves and plastic history), `io` ([`Inputs`], [`Outputs`]), `equations` (the force laws and
+//! the force evaluation at one state), `integrator` (communication steps of kick-drift-kick
+//! sub-steps), `energy` (kinetic, potential and rail energy, dissipation and work), `model`
+//! ([`Vehicle`]: state, construction, outputs), `tests` (the printed forms against the corrected).
 
+mod energy;
+mod equations;
+mod integrator;
+mod io;
 mod model;
 mod params;
 mod rail;
 #[cfg(test)]
 mod tests;
 
-pub use model::{Inputs, Outputs, Vehicle};
+pub use io::{Inputs, Outputs};
+pub use model::Vehicle;
 pub use params::VehicleParams;
 pub use rail::{RailCurve, RailState, MAX_STAGES};
 
@@ -19,6 +30,6 @@ pub use rail::{RailCurve, RailState, MAX_STAGES};
 /// position `x` and pitch `theta`: a rail touches the barrier when its travel reaches
 /// `barrier_distance`. Used to place the barrier where the first rail touches at a given time.
 pub fn rail_tip_travel(p: &VehicleParams, x: f64, theta: f64) -> (f64, f64) {
-    let (u, l) = model::rail_deflections(p, x, theta);
+    let (u, l) = equations::rail_deflections(p, x, theta);
     (u + p.barrier_distance, l + p.barrier_distance)
 }

@@ -6,7 +6,7 @@
 //! rail contact, static tyre loads), so starting from the corrected initial evaluation is the
 //! same as starting from a printed one.
 
-use super::model::{
+use super::equations::{
     rail_arms, rail_deflections, suspension_arms, suspension_deflections, Corrected, Equations,
 };
 use super::{Inputs, Outputs, Vehicle, VehicleParams};
