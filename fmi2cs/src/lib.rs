@@ -49,6 +49,28 @@ pub struct ModelInfo {
     pub can_interpolate_inputs: bool,
 }
 
+impl ModelInfo {
+    /// The model `identifier` (its `modelIdentifier` and `modelName`) with its `description`, and
+    /// what every model of the project shares: the project as author, the workspace's version
+    /// (every crate has `version.workspace = true`), the default experiment 0 to 2 s with a
+    /// communication step of 1 ms, and no input interpolation. A model that differs says so
+    /// with struct update syntax:
+    /// `ModelInfo { can_interpolate_inputs: true, ..ModelInfo::new("occupant", "...") }`.
+    pub const fn new(identifier: &'static str, description: &'static str) -> ModelInfo {
+        ModelInfo {
+            model_identifier: identifier,
+            model_name: identifier,
+            description,
+            author: "crash co-simulation FMUs project",
+            version: env!("CARGO_PKG_VERSION"),
+            default_start: 0.0,
+            default_stop: 2.0,
+            default_step: 1e-3,
+            can_interpolate_inputs: false,
+        }
+    }
+}
+
 /// The values a model sees: parameters, inputs (with their first derivatives) and outputs, all
 /// indexed by value reference. Integers and Booleans are kept exactly in `f64`.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -135,8 +157,12 @@ impl Io {
 /// [`Model::outputs`]. Each `fmi2DoStep(t, h)` calls [`Model::step`] with the inputs the master set
 /// for time `t`, then [`Model::outputs`].
 pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
-    /// Static facts (identifier, name, default experiment).
-    fn info() -> &'static ModelInfo;
+    /// Static facts (identifier, name, default experiment), usually [`ModelInfo::new`].
+    const INFO: ModelInfo;
+    /// [`Model::INFO`], as a `'static` reference.
+    fn info() -> &'static ModelInfo {
+        &Self::INFO
+    }
     /// The variable table, indexed by value reference (a `#[derive(Variables)]` layout's
     /// `table()`).
     fn variables() -> &'static [Variable];

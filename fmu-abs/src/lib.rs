@@ -23,18 +23,6 @@ pub struct Vars {
     params: Params,
 }
 
-static INFO: ModelInfo = ModelInfo {
-    model_identifier: "abs",
-    model_name: "abs",
-    description: "Vehicle dynamics controller: ABS slip relay per axle, active suspension, anti-pitch and under-pitch (sampled)",
-    author: "crash co-simulation FMUs project",
-    version: env!("CARGO_PKG_VERSION"),
-    default_start: 0.0,
-    default_stop: 2.0,
-    default_step: 1e-3,
-    can_interpolate_inputs: false,
-};
-
 /// The FMU's model: the controller plus its sampling clock.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Abs {
@@ -53,9 +41,10 @@ impl Abs {
 }
 
 impl Model for Abs {
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
+    const INFO: ModelInfo = ModelInfo::new(
+        "abs",
+        "Vehicle dynamics controller: ABS slip relay per axle, active suspension, anti-pitch and under-pitch (sampled)",
+    );
 
     fn variables() -> &'static [Variable] {
         Vars::table()

@@ -25,18 +25,6 @@ use fmi2cs::{Io, Model, ModelInfo, Variable};
 use runtime::{Runtime, Saved};
 use serde::{Deserialize, Serialize};
 
-static INFO: ModelInfo = ModelInfo {
-    model_identifier: "crash",
-    model_name: "crash",
-    description: "The whole crash system (controller, vehicle and occupant FMUs in resources/, wired by their SSD) as one FMU, co-simulated inside by crashsim's algorithm at communication_step, with the study's initial-speed search",
-    author: "crash co-simulation FMUs project",
-    version: env!("CARGO_PKG_VERSION"),
-    default_start: 0.0,
-    default_stop: 2.0,
-    default_step: 1e-3,
-    can_interpolate_inputs: false,
-};
-
 /// The model as the FMI layer keeps it. The system itself (loaded FMUs, instances) lives in the
 /// instance's slot ([`fmi2cs::context::with_slot`]), not here: `Live` stands for it. An FMU state
 /// is a clone, and cloning the live model captures the system ([`Saved`]: every inner FMU's
@@ -69,9 +57,10 @@ impl Clone for Crash {
 }
 
 impl Model for Crash {
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
+    const INFO: ModelInfo = ModelInfo::new(
+        "crash",
+        "The whole crash system (controller, vehicle and occupant FMUs in resources/, wired by their SSD) as one FMU, co-simulated inside by crashsim's algorithm at communication_step, with the study's initial-speed search",
+    );
 
     fn variables() -> &'static [Variable] {
         layout::table()

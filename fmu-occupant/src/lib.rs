@@ -21,18 +21,6 @@ pub struct Vars {
     params: OccupantParams,
 }
 
-static INFO: ModelInfo = ModelInfo {
-    model_identifier: "occupant",
-    model_name: "occupant",
-    description: "Three-mass occupant (lower body, middle body, head and neck) on a two-spring seat belt, driven by the vehicle motion",
-    author: "crash co-simulation FMUs project",
-    version: env!("CARGO_PKG_VERSION"),
-    default_start: 0.0,
-    default_stop: 2.0,
-    default_step: 1e-3,
-    can_interpolate_inputs: true,
-};
-
 /// The FMU's model.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct OccupantFmu {
@@ -51,9 +39,13 @@ pub fn params(io: &Io) -> OccupantParams {
 }
 
 impl Model for OccupantFmu {
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
+    const INFO: ModelInfo = ModelInfo {
+        can_interpolate_inputs: true,
+        ..ModelInfo::new(
+            "occupant",
+            "Three-mass occupant (lower body, middle body, head and neck) on a two-spring seat belt, driven by the vehicle motion",
+        )
+    };
 
     fn variables() -> &'static [Variable] {
         Vars::table()

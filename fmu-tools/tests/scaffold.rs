@@ -56,5 +56,6 @@ fn templates_render_without_placeholders() {
     }
     let lib = scaffold::render(scaffold::TEMPLATES[1].1, "my_lag");
     assert!(lib.starts_with("//! `my_lag`: "));
-    assert!(lib.contains("pub struct MyLagFmu {") && lib.contains("model_identifier: \"my_lag\","));
+    assert!(lib.contains("pub struct MyLagFmu {"));
+    assert!(lib.contains("..ModelInfo::new(\n            \"my_lag\","));
 }

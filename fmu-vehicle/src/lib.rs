@@ -19,18 +19,6 @@ pub struct Vars {
     params: VehicleParams,
 }
 
-static INFO: ModelInfo = ModelInfo {
-    model_identifier: "vehicle",
-    model_name: "vehicle",
-    description: "3-DOF vehicle dynamics-crash plant: body x, z, pitch; wheel spin with Coulomb brakes; active suspension; upper and lower plastic front-end rails; rigid barrier",
-    author: "crash co-simulation FMUs project",
-    version: env!("CARGO_PKG_VERSION"),
-    default_start: 0.0,
-    default_stop: 2.0,
-    default_step: 1e-3,
-    can_interpolate_inputs: false,
-};
-
 /// Reads the parameters from the FMU's values.
 pub fn params(io: &Io) -> VehicleParams {
     VehicleParams::read(io, Vars::PARAMS)
@@ -49,9 +37,10 @@ impl VehicleFmu {
 }
 
 impl Model for VehicleFmu {
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
+    const INFO: ModelInfo = ModelInfo::new(
+        "vehicle",
+        "3-DOF vehicle dynamics-crash plant: body x, z, pitch; wheel spin with Coulomb brakes; active suspension; upper and lower plastic front-end rails; rigid barrier",
+    );
 
     fn variables() -> &'static [Variable] {
         Vars::table()

@@ -78,18 +78,6 @@ struct Vars {
     constants: Constants,
 }
 
-static INFO: ModelInfo = ModelInfo {
-    model_identifier: "fmi2cs_state_machine_test",
-    model_name: "fmi2cs_state_machine_test",
-    description: "The model of fmi2cs's state-machine tests",
-    author: "fmi2cs",
-    version: "1",
-    default_start: 0.0,
-    default_stop: 10.0,
-    default_step: 0.1,
-    can_interpolate_inputs: true,
-};
-
 /// `y(t0) = gain * u(t0)`, then `y' = gain * u`; a step that would take |y| above 1000 m
 /// fails (and changes nothing).
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -99,9 +87,17 @@ struct TestModel {
 }
 
 impl Model for TestModel {
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "fmi2cs_state_machine_test",
+        model_name: "fmi2cs_state_machine_test",
+        description: "The model of fmi2cs's state-machine tests",
+        author: "fmi2cs",
+        version: "1",
+        default_start: 0.0,
+        default_stop: 10.0,
+        default_step: 0.1,
+        can_interpolate_inputs: true,
+    };
     fn variables() -> &'static [Variable] {
         Vars::table()
     }
@@ -821,7 +817,7 @@ fn a_corrupted_serialized_fmu_state_is_refused() {
     );
     let e = edited(FORMAT, "fmi2cs-fmu-state-1");
     assert!(e.starts_with("unknown FMU state format"), "{e}");
-    let e = edited(INFO.model_identifier, "another_fmu");
+    let e = edited(TestModel::INFO.model_identifier, "another_fmu");
     assert!(e.starts_with("the FMU state belongs to another_fmu"), "{e}");
     // A misspelt optional field that was null parses to the same content.
     let e = edited("\"stop_time\":null", "\"stop_tima\":null");
@@ -903,7 +899,7 @@ fn reset_returns_to_the_state_after_instantiation() {
     let mut inst = running();
     inst.reset().unwrap();
     assert_eq!(fingerprint(&inst), fresh);
-    assert_eq!(inst.time(), INFO.default_start);
+    assert_eq!(inst.time(), TestModel::INFO.default_start);
     assert!(inst.model().is_none());
     // The same run again gives the same numbers.
     start_ramp(&mut inst);
