@@ -65,7 +65,8 @@ pub mod allowed {
         }
         m
     }
-    pub const SET_DEBUG_LOGGING: u32 = set(&[
+    /// Every state but Fatal (after which only fmi2FreeInstance is accepted).
+    const NOT_FATAL: u32 = set(&[
         Instantiated,
         InitializationMode,
         StepComplete,
@@ -73,44 +74,27 @@ pub mod allowed {
         Terminated,
         Error,
     ]);
+    /// Where values can be read: from initialization on, in Error for debugging.
+    const READABLE: u32 = set(&[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ]);
+    pub const SET_DEBUG_LOGGING: u32 = NOT_FATAL;
     pub const SETUP_EXPERIMENT: u32 = set(&[Instantiated]);
     pub const ENTER_INIT: u32 = set(&[Instantiated]);
     pub const EXIT_INIT: u32 = set(&[InitializationMode]);
     pub const TERMINATE: u32 = set(&[StepComplete, StepFailed]);
-    pub const RESET: u32 = set(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-    ]);
-    pub const GET: u32 = set(&[
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-    ]);
+    pub const RESET: u32 = NOT_FATAL;
+    pub const GET: u32 = READABLE;
     pub const SET: u32 = set(&[Instantiated, InitializationMode, StepComplete]);
-    pub const GET_FMU_STATE: u32 = set(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-    ]);
+    pub const GET_FMU_STATE: u32 = NOT_FATAL;
     pub const SET_FMU_STATE: u32 = GET_FMU_STATE;
     pub const FREE_FMU_STATE: u32 = GET_FMU_STATE;
     pub const SERIALIZE: u32 = GET_FMU_STATE;
-    pub const DIRECTIONAL: u32 = set(&[
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-    ]);
+    pub const DIRECTIONAL: u32 = READABLE;
     pub const SET_INPUT_DERIVATIVES: u32 = set(&[Instantiated, InitializationMode, StepComplete]);
     pub const GET_OUTPUT_DERIVATIVES: u32 = set(&[StepComplete, StepFailed, Terminated, Error]);
     pub const DO_STEP: u32 = set(&[StepComplete]);

@@ -19,17 +19,7 @@ fn cpu_ns(t0: Instant) -> f64 {
 }
 
 fn main() {
-    let start = VehicleMotion {
-        v: 15.0,
-        a: -300.0,
-        ..Default::default()
-    };
-    let rate = VehicleMotion {
-        x: 15.0,
-        v: -300.0,
-        theta_dot: 5.0,
-        ..Default::default()
-    };
+    let (start, rate) = VehicleMotion::crash_like();
     let p = OccupantParams::default();
     for (what, h, n) in [
         ("one sub-step", p.internal_step, 200_000),

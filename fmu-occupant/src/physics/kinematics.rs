@@ -103,19 +103,25 @@ impl VehicleMotion {
     }
 
     pub(super) fn is_finite(&self) -> bool {
-        [
-            self.x,
-            self.v,
-            self.z,
-            self.z_dot,
-            self.z_ddot,
-            self.theta,
-            self.theta_dot,
-            self.theta_ddot,
-            self.a,
-        ]
-        .iter()
-        .all(|c| c.is_finite())
+        self.input_values().iter().all(|c| c.is_finite())
+    }
+
+    /// A crash-like vehicle motion for a step, as (the motion at its start, its rate): the car
+    /// at 15 m/s decelerating at 30 g and pitching at 5 rad/s². The load the benchmarks and the
+    /// `step-cost` example step the occupant under.
+    pub fn crash_like() -> (VehicleMotion, VehicleMotion) {
+        let start = VehicleMotion {
+            v: 15.0,
+            a: -300.0,
+            ..Default::default()
+        };
+        let rate = VehicleMotion {
+            x: 15.0,
+            v: -300.0,
+            theta_dot: 5.0,
+            ..Default::default()
+        };
+        (start, rate)
     }
 }
 

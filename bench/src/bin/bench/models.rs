@@ -22,21 +22,8 @@ pub fn occupant_motion() -> (
     occupant::physics::VehicleMotion,
     occupant::physics::VehicleMotion,
 ) {
-    use occupant::physics::VehicleMotion;
     // A crash-like load inside every step: the car decelerates at 30 g and pitches.
-    let start = VehicleMotion {
-        v: 15.0,
-        a: -300.0,
-        ..Default::default()
-    };
-    let rate = VehicleMotion {
-        x: 15.0,
-        v: -300.0,
-        theta: 0.0,
-        theta_dot: 5.0,
-        ..Default::default()
-    };
-    (start, rate)
+    occupant::physics::VehicleMotion::crash_like()
 }
 
 pub fn new_vehicle() -> vehicle::physics::Vehicle {
