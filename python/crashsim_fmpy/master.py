@@ -73,6 +73,24 @@ class Variable:
     vr: int
     causality: str
     type: str  # 'Real', 'Integer', 'Boolean', 'String', 'Enumeration'
+    #: The ``min`` and ``max`` of a Real or Integer variable and the ``unit`` of a Real, if the
+    #: modelDescription gives them (what crashsim checks a scenario's parameters against).
+    min: float | None = None
+    max: float | None = None
+    unit: str | None = None
+
+
+def _variable(v) -> Variable:
+    """An fmpy ModelVariable as a :class:`Variable`."""
+    def num(x):
+        try:
+            return float(x) if x is not None else None
+        except ValueError:
+            return None
+    ranged = v.type in ("Real", "Integer")
+    return Variable(v.name, v.valueReference, v.causality, v.type,
+                    min=num(v.min) if ranged else None, max=num(v.max) if ranged else None,
+                    unit=v.unit if v.type == "Real" else None)
 
 
 @dataclass
@@ -162,12 +180,9 @@ def load_system(ssp_path: str | os.PathLike, workdir: str | os.PathLike | None =
                 if md.coSimulation is None:
                     raise ValueError(f"component {sc.name}: {sc.source} has no Co-Simulation")
                 unzip = Path(extract(str(fmu_file), unzipdir=str(wd / "fmu" / sc.name)))
-                variables = {
-                    v.name: Variable(v.name, v.valueReference, v.causality, v.type)
-                    for v in md.modelVariables
-                }
+                variables = {v.name: _variable(v) for v in md.modelVariables}
                 outputs = [
-                    Variable(v.name, v.valueReference, v.causality, v.type)
+                    variables[v.name]
                     for v in md.modelVariables
                     if v.causality == "output" and v.type in ("Real", "Integer", "Boolean")
                 ]
