@@ -167,7 +167,7 @@ def test_the_installed_crashsim_checks_the_installed_system(installed):
     # crashsim-fmpy refuses an unknown scenario, naming it.
     r = subprocess.run([str(bin_ / "crashsim-fmpy"), "--only", "nope"], cwd=work, env=env, capture_output=True,
                        text=True, timeout=300)
-    assert r.returncode == 2 and "no scenario nope" in r.stderr, r.stderr
+    assert r.returncode == 2 and 'no scenario "nope"' in r.stderr, r.stderr
 
 
 def perturb(csv: Path, column: str, row: int, factor: float = 1.01) -> tuple[float, float]:
