@@ -31,7 +31,7 @@ import shutil
 import tempfile
 import xml.etree.ElementTree as ET
 import zipfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Iterable, Mapping
 
@@ -45,6 +45,8 @@ __all__ = [
     "Component",
     "System",
     "load_system",
+    "feeding",
+    "restricted",
     "run",
     "resolved_overrides",
     "results_settings",
@@ -115,6 +117,9 @@ class System:
     ssp_path: Path
     components: list[Component]
     workdir: Path
+    #: False for a view of another system's components (:func:`restricted`): closing it
+    #: leaves the extracted FMUs to their system.
+    owns_workdir: bool = True
 
     def columns(self) -> list[str]:
         """``component.output`` in component order, as in the Rust CSV (without ``time``)."""
@@ -129,7 +134,41 @@ class System:
         )
 
     def close(self) -> None:
-        shutil.rmtree(self.workdir, ignore_errors=True)
+        if self.owns_workdir:
+            shutil.rmtree(self.workdir, ignore_errors=True)
+
+
+def feeding(system: System, wanted: Iterable[str]) -> list[str]:
+    """The components whose outputs the outputs of ``wanted`` depend on: these and, through
+    the connections, every component that feeds one of their inputs, in system order
+    (crashsim's ``Plan::feeding``)."""
+    need = {system.component(n) for n in wanted}
+    todo = list(need)
+    while todo:
+        for src, _, _ in system.components[todo.pop()].links:
+            if src not in need:
+                need.add(src)
+                todo.append(src)
+    return [c.name for i, c in enumerate(system.components) if i in need]
+
+
+def restricted(system: System, names: Iterable[str]) -> System:
+    """The system of only the components ``names`` (in system order), each fed as before
+    (crashsim's ``Plan::restricted``): their outputs in a :func:`run` are the same bits as in
+    a run of the whole system, provided every component that feeds them is among them
+    (:func:`feeding`); ValueError otherwise. A view: it shares the system's extracted FMUs."""
+    keep = [i for i, c in enumerate(system.components) if c.name in set(names)]
+    index = {old: new for new, old in enumerate(keep)}
+    comps = []
+    for i in keep:
+        c = system.components[i]
+        for src, _, var in c.links:
+            if src not in index:
+                raise ValueError(f"component {c.name}: input {var.name} is fed by "
+                                 f"{system.components[src].name}, which is left out")
+        comps.append(replace(c, links=[(index[src], pos, var) for src, pos, var in c.links]))
+    return System(ssp_path=system.ssp_path, components=comps, workdir=system.workdir,
+                  owns_workdir=False)
 
 
 def _typed(type_: str, raw, what: str):

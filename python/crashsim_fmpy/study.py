@@ -38,7 +38,7 @@ from decimal import Decimal
 from pathlib import Path
 
 from . import data
-from .master import System, load_system, run
+from .master import System, feeding, load_system, restricted, run
 
 #: Where the barrier is when it must not be reached, m (crashsim::study::FAR_AWAY).
 FAR_AWAY = 1e6
@@ -510,16 +510,20 @@ def run_scenario(system: System, scenario: dict, out_dir: Path) -> dict:
     """Resolves and runs one scenario; writes ``out_dir/<id>.csv``; its summary entry (the
     keys of ``crashsim study --no-criteria``'s)."""
     h = scenario["communication_step"]
-    cols = ["time"] + system.columns()  # the columns of run()'s rows
+
+    # The search runs only the components the vehicle's outputs depend on (the vehicle and
+    # the controller; crashsim::study::search_plan): the occupant feeds nothing back, and the
+    # vehicle's outputs are the same bits as in a run of the whole system.
+    search = restricted(system, feeding(system, ["vehicle"]))
+    cols = ["time"] + search.columns()
     cv = cols.index("vehicle.v")
     cu = cols.index("vehicle.rail_tip_travel_upper")
     cl = cols.index("vehicle.rail_tip_travel_lower")
+    names = {c.name for c in search.components}
 
     def precrash(v0):
-        # The whole system runs (the Rust search leaves out the occupant, which feeds nothing
-        # back: the vehicle's outputs are the same bits).
-        _, rows = run(system, overrides(system, scenario, v0, FAR_AWAY),
-                      start=0.0, stop=scenario["precrash_time"], step=h, input_derivatives=True)
+        ov = [o for o in overrides(system, scenario, v0, FAR_AWAY) if o[0] in names]
+        _, rows = run(search, ov, start=0.0, stop=scenario["precrash_time"], step=h, input_derivatives=True)
         last = rows[-1]
         return float(last[cv]), max(float(last[cu]), float(last[cl]))
 
