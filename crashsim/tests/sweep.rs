@@ -127,7 +127,7 @@ fn a_grid_row_equals_the_study_summary_and_failed_runs_are_rows() {
             .unwrap();
     let entry = &summary["case2"];
     assert_eq!(row[col("status")], "ok");
-    for (name, ptr, _) in COLUMNS {
+    for (name, ptr, _) in COLUMNS.iter() {
         let want = entry.pointer(ptr).unwrap_or_else(|| panic!("{ptr}"));
         let got = &row[col(name)];
         match want {

@@ -213,6 +213,56 @@ pub fn extract_archive(path: &Path, dir: &Path, limits: &Limits) -> Result<(), S
     extract_bounded(&mut zip, dir, limits, "an FMU")
 }
 
+/// One `ssd:Component` of the system at `root`: its FMU, connectors and parameter bindings (a
+/// binding's `source` read beside the SSD).
+fn component(root: &Path, c: &roxmltree::Node) -> Result<Component, Error> {
+    let name = attr(c, "name", "ssd:Component")?.to_string();
+    let what = format!("component {name}");
+    let source = attr(c, "source", &what)?;
+    let mut connectors = Vec::new();
+    for k in c
+        .descendants()
+        .filter(|n| n.has_tag_name((SSD, "Connector")))
+    {
+        let ty = k
+            .children()
+            .find(|n| n.is_element() && n.tag_name().namespace() == Some(SSC));
+        connectors.push(Connector {
+            name: attr(&k, "name", &what)?.to_string(),
+            kind: attr(&k, "kind", &what)?.to_string(),
+            ty: ty.map(|t| t.tag_name().name().to_string()),
+            unit: ty.and_then(|t| t.attribute("unit")).map(str::to_string),
+        });
+    }
+    let mut parameters = Vec::new();
+    for b in c
+        .descendants()
+        .filter(|n| n.has_tag_name((SSD, "ParameterBinding")))
+    {
+        if let Some(src) = b.attribute("source") {
+            let p = root.join(src);
+            let t = std::fs::read_to_string(&p)
+                .map_err(|e| Error::new(format!("{what}: parameter binding {src}: {e}")))?;
+            let d = roxmltree::Document::parse(&t)
+                .map_err(|e| Error::new(format!("{what}: {src} does not parse: {e}")))?;
+            parameters.extend(parameter_set(d.root_element(), &format!("{what}: {src}"))?);
+        }
+        for set in b
+            .descendants()
+            .filter(|n| n.has_tag_name((SSV, "ParameterSet")))
+        {
+            parameters.extend(parameter_set(set, &what)?);
+        }
+    }
+    Ok(Component {
+        name,
+        fmu: root.join(source),
+        connectors,
+        parameters,
+        replaced: false,
+    })
+}
+
 impl System {
     /// Reads a `.ssp` archive (extracted within the default [`Limits`]) or a folder holding
     /// `SystemStructure.ssd`.
@@ -255,57 +305,11 @@ impl System {
             .children()
             .find(|n| n.has_tag_name((SSD, "System")))
             .ok_or_else(|| Error::new("SystemStructure.ssd: no ssd:System"))?;
-        let mut components = Vec::new();
-        for c in system
+        let components = system
             .descendants()
             .filter(|n| n.has_tag_name((SSD, "Component")))
-        {
-            let name = attr(&c, "name", "ssd:Component")?.to_string();
-            let what = format!("component {name}");
-            let source = attr(&c, "source", &what)?;
-            let mut connectors = Vec::new();
-            for k in c
-                .descendants()
-                .filter(|n| n.has_tag_name((SSD, "Connector")))
-            {
-                let ty = k
-                    .children()
-                    .find(|n| n.is_element() && n.tag_name().namespace() == Some(SSC));
-                connectors.push(Connector {
-                    name: attr(&k, "name", &what)?.to_string(),
-                    kind: attr(&k, "kind", &what)?.to_string(),
-                    ty: ty.map(|t| t.tag_name().name().to_string()),
-                    unit: ty.and_then(|t| t.attribute("unit")).map(str::to_string),
-                });
-            }
-            let mut parameters = Vec::new();
-            for b in c
-                .descendants()
-                .filter(|n| n.has_tag_name((SSD, "ParameterBinding")))
-            {
-                if let Some(src) = b.attribute("source") {
-                    let p = root.join(src);
-                    let t = std::fs::read_to_string(&p)
-                        .map_err(|e| Error::new(format!("{what}: parameter binding {src}: {e}")))?;
-                    let d = roxmltree::Document::parse(&t)
-                        .map_err(|e| Error::new(format!("{what}: {src} does not parse: {e}")))?;
-                    parameters.extend(parameter_set(d.root_element(), &format!("{what}: {src}"))?);
-                }
-                for set in b
-                    .descendants()
-                    .filter(|n| n.has_tag_name((SSV, "ParameterSet")))
-                {
-                    parameters.extend(parameter_set(set, &what)?);
-                }
-            }
-            components.push(Component {
-                name,
-                fmu: root.join(source),
-                connectors,
-                parameters,
-                replaced: false,
-            });
-        }
+            .map(|c| component(root, &c))
+            .collect::<Result<Vec<_>, _>>()?;
         let mut connections = Vec::new();
         for k in system
             .descendants()

@@ -27,6 +27,7 @@
 //! `crashsim sweep`, which writes the two files; so both masters write the same bytes.
 
 mod design;
+mod fingerprint;
 mod journal;
 mod spec;
 mod table;
@@ -34,8 +35,9 @@ mod table;
 mod tests;
 
 pub use design::{latin_hypercube, SplitMix64};
+pub use fingerprint::fingerprint;
 pub use journal::{cells_of_summary, Row};
-pub use spec::{fingerprint, run_key, Design, Num, Run, Spec, MAX_RUNS};
+pub use spec::{run_key, Design, Num, Run, Spec, MAX_RUNS};
 pub use table::{header, Cell, Kind, COLUMNS, NOT_COLUMNS};
 
 use super::outdir::ResultDir;

@@ -9,7 +9,7 @@ use crate::Error;
 use serde::de::{MapAccess, Visitor};
 use serde::Deserialize;
 use serde_json::{json, Value};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// How the runs are chosen.
 #[derive(Clone, Debug, PartialEq)]
@@ -69,39 +69,73 @@ fn grid() -> Value {
 /// The largest number of runs of a sweep.
 pub const MAX_RUNS: usize = 10_000_000;
 
+/// The design of a spec's `design` entry.
+fn design_of(design: &Value) -> Result<Design, String> {
+    Ok(match design {
+        Value::String(s) if s == "grid" => Design::Grid,
+        Value::Object(o) => {
+            let n = o.get("latin_hypercube").and_then(Value::as_u64);
+            let seed = o.get("seed").and_then(Value::as_u64);
+            let extra: Vec<&String> = o
+                .keys()
+                .filter(|k| *k != "latin_hypercube" && *k != "seed")
+                .collect();
+            match (n, seed) {
+                (Some(n), Some(seed)) if extra.is_empty() && n >= 1 && n as usize <= MAX_RUNS => {
+                    Design::LatinHypercube { n: n as usize, seed }
+                }
+                _ => {
+                    return Err(format!(
+                        "design = {}: give \"grid\" or {{\"latin_hypercube\": N, \"seed\": S}} (N runs, 1 to {MAX_RUNS}; S an integer 0 to 2^64-1)",
+                        design
+                    ))
+                }
+            }
+        }
+        other => {
+            return Err(format!(
+                "design = {other}: give \"grid\" or {{\"latin_hypercube\": N, \"seed\": S}}"
+            ))
+        }
+    })
+}
+
+/// The values of `vary.<name>`, checked for the design (a Latin hypercube takes `[min, max]`).
+fn values_of(name: &str, v: &Value, design: &Design) -> Result<Vec<serde_json::Number>, String> {
+    let list: Vec<serde_json::Number> = match v {
+        Value::Array(a) if !a.is_empty() => a
+            .iter()
+            .map(|x| match x {
+                Value::Number(n) => Ok(n.clone()),
+                _ => Err(format!("vary.{name}: {x} is not a number")),
+            })
+            .collect::<Result<_, _>>()?,
+        _ => return Err(format!("vary.{name} = {v}: give a list of numbers")),
+    };
+    if let Design::LatinHypercube { .. } = *design {
+        let (lo, hi) = match list.as_slice() {
+            [a, b] => (
+                a.as_f64().unwrap_or(f64::NAN),
+                b.as_f64().unwrap_or(f64::NAN),
+            ),
+            _ => (f64::NAN, f64::NAN),
+        };
+        if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
+            return Err(format!(
+                "vary.{name} = {v}: a Latin hypercube takes [min, max] with min <= max"
+            ));
+        }
+    }
+    Ok(list)
+}
+
 impl Spec {
     /// Reads a sweep from JSON text; `what` names the source in messages.
     pub fn from_json(text: &str, what: &str) -> Result<Spec, Error> {
         let e = |m: String| Error::new(format!("{what}: {m}"));
         let raw: RawSpec = serde_json::from_str(text).map_err(|x| e(x.to_string()))?;
         raw.base.validate().map_err(|x| e(format!("base: {x}")))?;
-        let design = match &raw.design {
-            Value::String(s) if s == "grid" => Design::Grid,
-            Value::Object(o) => {
-                let n = o.get("latin_hypercube").and_then(Value::as_u64);
-                let seed = o.get("seed").and_then(Value::as_u64);
-                let extra: Vec<&String> = o
-                    .keys()
-                    .filter(|k| *k != "latin_hypercube" && *k != "seed")
-                    .collect();
-                match (n, seed) {
-                    (Some(n), Some(seed)) if extra.is_empty() && n >= 1 && n as usize <= MAX_RUNS => {
-                        Design::LatinHypercube { n: n as usize, seed }
-                    }
-                    _ => {
-                        return Err(e(format!(
-                            "design = {}: give \"grid\" or {{\"latin_hypercube\": N, \"seed\": S}} (N runs, 1 to {MAX_RUNS}; S an integer 0 to 2^64-1)",
-                            raw.design
-                        )))
-                    }
-                }
-            }
-            other => {
-                return Err(e(format!(
-                    "design = {other}: give \"grid\" or {{\"latin_hypercube\": N, \"seed\": S}}"
-                )))
-            }
-        };
+        let design = design_of(&raw.design).map_err(e)?;
         if raw.vary.0.is_empty() {
             return Err(e("vary is empty: name at least one value to vary".into()));
         }
@@ -116,30 +150,7 @@ impl Spec {
                     FIELDS.join(", ")
                 )));
             }
-            let list: Vec<serde_json::Number> = match &v {
-                Value::Array(a) if !a.is_empty() => a
-                    .iter()
-                    .map(|x| match x {
-                        Value::Number(n) => Ok(n.clone()),
-                        _ => Err(e(format!("vary.{name}: {x} is not a number"))),
-                    })
-                    .collect::<Result<_, _>>()?,
-                _ => return Err(e(format!("vary.{name} = {v}: give a list of numbers"))),
-            };
-            if let Design::LatinHypercube { .. } = design {
-                let (lo, hi) = match list.as_slice() {
-                    [a, b] => (
-                        a.as_f64().unwrap_or(f64::NAN),
-                        b.as_f64().unwrap_or(f64::NAN),
-                    ),
-                    _ => (f64::NAN, f64::NAN),
-                };
-                if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
-                    return Err(e(format!(
-                        "vary.{name} = {v}: a Latin hypercube takes [min, max] with min <= max"
-                    )));
-                }
-            }
+            let list = values_of(&name, &v, &design).map_err(e)?;
             vary.push((name, list));
         }
         if design == Design::Grid {
@@ -198,63 +209,9 @@ impl Spec {
             .iter()
             .map(|(n, _)| self.is_integer(plan, n))
             .collect::<Result<_, _>>()?;
-        let points: Vec<Vec<Num>> = match self.design {
-            Design::Grid => {
-                let lists: Vec<Vec<Num>> = self
-                    .vary
-                    .iter()
-                    .zip(&ints)
-                    .map(|((name, l), int)| {
-                        l.iter()
-                            .map(|x| Num::of(name, x, *int))
-                            .collect::<Result<_, _>>()
-                    })
-                    .collect::<Result<_, _>>()?;
-                let mut pts: Vec<Vec<Num>> = vec![Vec::new()];
-                for l in &lists {
-                    pts = pts
-                        .iter()
-                        .flat_map(|p| {
-                            l.iter().map(move |x| {
-                                let mut q = p.clone();
-                                q.push(*x);
-                                q
-                            })
-                        })
-                        .collect();
-                }
-                pts
-            }
-            Design::LatinHypercube { n, seed } => {
-                let bounds: Vec<(f64, f64)> = self
-                    .vary
-                    .iter()
-                    .map(|(_, l)| (l[0].as_f64().unwrap_or(0.0), l[1].as_f64().unwrap_or(0.0)))
-                    .collect();
-                let u = latin_hypercube(n, bounds.len(), seed);
-                for ((name, _), ((lo, hi), int)) in self.vary.iter().zip(bounds.iter().zip(&ints)) {
-                    if *int && (lo.fract() != 0.0 || hi.fract() != 0.0) {
-                        return Err(Error::new(format!(
-                            "vary.{name} = [{lo}, {hi}]: an integer takes integer bounds"
-                        )));
-                    }
-                }
-                u.iter()
-                    .map(|row| {
-                        row.iter()
-                            .zip(bounds.iter().zip(&ints))
-                            .map(|(u, ((lo, hi), int))| {
-                                if *int {
-                                    let k = (u * (hi - lo + 1.0)).floor().min(hi - lo);
-                                    Num::I((lo + k) as i64)
-                                } else {
-                                    Num::F(lo + u * (hi - lo))
-                                }
-                            })
-                            .collect()
-                    })
-                    .collect()
-            }
+        let points = match self.design {
+            Design::Grid => self.grid_points(&ints)?,
+            Design::LatinHypercube { n, seed } => self.hypercube_points(n, seed, &ints)?,
         };
         let width = points.len().saturating_sub(1).to_string().len();
         points
@@ -275,6 +232,68 @@ impl Spec {
                 })
             })
             .collect()
+    }
+
+    /// The points of the full grid: every combination of the varied values.
+    fn grid_points(&self, ints: &[bool]) -> Result<Vec<Vec<Num>>, Error> {
+        let lists: Vec<Vec<Num>> = self
+            .vary
+            .iter()
+            .zip(ints)
+            .map(|((name, l), int)| {
+                l.iter()
+                    .map(|x| Num::of(name, x, *int))
+                    .collect::<Result<_, _>>()
+            })
+            .collect::<Result<_, _>>()?;
+        let mut pts: Vec<Vec<Num>> = vec![Vec::new()];
+        for l in &lists {
+            pts = pts
+                .iter()
+                .flat_map(|p| {
+                    l.iter().map(move |x| {
+                        let mut q = p.clone();
+                        q.push(*x);
+                        q
+                    })
+                })
+                .collect();
+        }
+        Ok(pts)
+    }
+
+    /// The points of the Latin hypercube of `n` runs (`seed`) over the varied ranges.
+    fn hypercube_points(&self, n: usize, seed: u64, ints: &[bool]) -> Result<Vec<Vec<Num>>, Error> {
+        let bounds: Vec<(f64, f64)> = self
+            .vary
+            .iter()
+            .map(|(_, l)| (l[0].as_f64().unwrap_or(0.0), l[1].as_f64().unwrap_or(0.0)))
+            .collect();
+        let u = latin_hypercube(n, bounds.len(), seed);
+        for ((name, _), ((lo, hi), int)) in self.vary.iter().zip(bounds.iter().zip(ints)) {
+            if *int && (lo.fract() != 0.0 || hi.fract() != 0.0) {
+                return Err(Error::new(format!(
+                    "vary.{name} = [{lo}, {hi}]: an integer takes integer bounds"
+                )));
+            }
+        }
+        let points = u
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .zip(bounds.iter().zip(ints))
+                    .map(|(u, ((lo, hi), int))| {
+                        if *int {
+                            let k = (u * (hi - lo + 1.0)).floor().min(hi - lo);
+                            Num::I((lo + k) as i64)
+                        } else {
+                            Num::F(lo + u * (hi - lo))
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        Ok(points)
     }
 
     /// The names of the varied values (the columns after `run`).
@@ -366,40 +385,4 @@ pub fn run_key(sc: &Scenario, fingerprint: &str) -> String {
         "{fingerprint}:{}",
         serde_json::to_string(&s).expect("a scenario serializes")
     )
-}
-
-/// A 64-bit FNV-1a hash of the system's files (the .ssp archive, or every file under the
-/// folder, in name order) and of the replacing controller FMU, as 16 hex digits: a row made
-/// with other FMUs is not taken up.
-pub fn fingerprint(ssp: &Path, controller: Option<&Path>) -> Result<String, Error> {
-    fn add(h: &mut u64, bytes: &[u8]) {
-        for b in bytes {
-            *h ^= u64::from(*b);
-            *h = h.wrapping_mul(0x0000_0100_0000_01b3);
-        }
-    }
-    fn walk(h: &mut u64, p: &Path, rel: &Path) -> Result<(), Error> {
-        let io = |e: std::io::Error| Error::new(format!("{}: {e}", p.display()));
-        if p.is_dir() {
-            let mut names: Vec<PathBuf> = std::fs::read_dir(p)
-                .map_err(io)?
-                .map(|e| e.map(|e| e.path()).map_err(io))
-                .collect::<Result<_, _>>()?;
-            names.sort();
-            for q in names {
-                let r = rel.join(q.file_name().unwrap_or_default());
-                walk(h, &q, &r)?;
-            }
-        } else {
-            add(h, rel.as_os_str().as_encoded_bytes());
-            add(h, &std::fs::read(p).map_err(io)?);
-        }
-        Ok(())
-    }
-    let mut h = 0xcbf2_9ce4_8422_2325u64;
-    walk(&mut h, ssp, Path::new(""))?;
-    if let Some(c) = controller {
-        walk(&mut h, c, Path::new("controller"))?;
-    }
-    Ok(format!("{h:016x}"))
 }

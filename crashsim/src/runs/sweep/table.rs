@@ -2,9 +2,10 @@
 
 use super::journal::Row;
 use super::spec::{Num, Run, Spec};
+use crate::study;
 use crate::Error;
 use serde_json::{json, Value};
-use std::sync::Arc;
+use std::sync::{Arc, LazyLock};
 
 use std::path::Path;
 
@@ -77,70 +78,44 @@ pub enum Kind {
     Text,
 }
 
-/// The result columns of a row, after `status`: (column, JSON pointer into the scenario's
-/// entry of `summary.json`, type). A peak `{"value", "time"}` is `<key>` and `<key>_time_s`;
-/// a window `t1`, `t2` is `<key>_t1_s`, `<key>_t2_s`. A test checks that every number of a
-/// summary entry has its column.
-pub const COLUMNS: &[(&str, &str, Kind)] = &[
-    ("v0", "/v0_m_s", Kind::Real),
-    ("barrier_distance", "/barrier_distance_m", Kind::Real),
-    ("impact_speed_m_s", "/impact_speed_m_s", Kind::Real),
-    ("max_crush_m", "/max_crush_m/value", Kind::Real),
-    ("max_crush_m_time_s", "/max_crush_m/time", Kind::Real),
-    (
-        "peak_deceleration_g",
-        "/peak_deceleration_g/value",
-        Kind::Real,
-    ),
-    (
-        "peak_deceleration_g_time_s",
-        "/peak_deceleration_g/time",
-        Kind::Real,
-    ),
-    ("max_pitch_deg", "/max_pitch_deg/value", Kind::Real),
-    ("max_pitch_deg_time_s", "/max_pitch_deg/time", Kind::Real),
-    (
-        "max_pitch_acceleration_rad_s2",
-        "/max_pitch_acceleration_rad_s2/value",
-        Kind::Real,
-    ),
-    (
-        "max_pitch_acceleration_rad_s2_time_s",
-        "/max_pitch_acceleration_rad_s2/time",
-        Kind::Real,
-    ),
-    (
-        "max_lower_body_displacement_m",
-        "/max_lower_body_displacement_m/value",
-        Kind::Real,
-    ),
-    (
-        "max_lower_body_displacement_m_time_s",
-        "/max_lower_body_displacement_m/time",
-        Kind::Real,
-    ),
-    ("max_theta2_deg", "/max_theta2_deg/value", Kind::Real),
-    ("max_theta2_deg_time_s", "/max_theta2_deg/time", Kind::Real),
-    ("max_theta3_deg", "/max_theta3_deg/value", Kind::Real),
-    ("max_theta3_deg_time_s", "/max_theta3_deg/time", Kind::Real),
-    (
-        "max_head_displacement_m",
-        "/max_head_displacement_m/value",
-        Kind::Real,
-    ),
-    (
-        "max_head_displacement_m_time_s",
-        "/max_head_displacement_m/time",
-        Kind::Real,
-    ),
-    ("energy_residual", "/energy_residual", Kind::Real),
-    ("rebound_speed_m_s", "/rebound_speed_m_s", Kind::Real),
-    (
+/// A result column: its name, the JSON pointer into the scenario's entry of `summary.json`,
+/// its type.
+pub type Column = (String, String, Kind);
+
+/// The result columns of a row, after `status`, derived from what the summary holds: the
+/// resolved speeds and barrier, each of [`study::PEAKS`] as `<key>` (its value) and
+/// `<key>_time_s`, the run's scalars, then the criteria ([`CRITERIA_COLUMNS`]). A test checks
+/// that every number of a summary entry has its column.
+pub static COLUMNS: LazyLock<Vec<Column>> = LazyLock::new(|| {
+    let col = |name: &str, ptr: &str, kind| (name.to_string(), ptr.to_string(), kind);
+    let mut c = vec![
+        col("v0", "/v0_m_s", Kind::Real),
+        col("barrier_distance", "/barrier_distance_m", Kind::Real),
+        col("impact_speed_m_s", "/impact_speed_m_s", Kind::Real),
+    ];
+    for p in study::PEAKS {
+        c.push(col(p.key, &format!("/{}/value", p.key), Kind::Real));
+        c.push(col(
+            &format!("{}_time_s", p.key),
+            &format!("/{}/time", p.key),
+            Kind::Real,
+        ));
+    }
+    c.push(col("energy_residual", "/energy_residual", Kind::Real));
+    c.push(col("rebound_speed_m_s", "/rebound_speed_m_s", Kind::Real));
+    c.push(col(
         "speed_search_iterations",
         "/speed_search_iterations",
         Kind::Integer,
-    ),
-    ("case_applied", "/case_applied", Kind::Boolean),
+    ));
+    c.push(col("case_applied", "/case_applied", Kind::Boolean));
+    c.extend(CRITERIA_COLUMNS.iter().map(|(n, p, k)| col(n, p, *k)));
+    c
+});
+
+/// The criteria's columns (a table of the keys of the criteria JSON, `criteria::report`): a
+/// window `t1`, `t2` is `<key>_t1_s`, `<key>_t2_s`.
+pub const CRITERIA_COLUMNS: &[(&str, &str, Kind)] = &[
     ("hic15", "/hic15/value", Kind::Real),
     ("hic15_t1_s", "/hic15/t1", Kind::Real),
     ("hic15_t2_s", "/hic15/t2", Kind::Real),
@@ -213,10 +188,10 @@ pub const NOT_COLUMNS: &[&str] = &[
 pub fn header(names: &[&str]) -> Vec<String> {
     let mut h = vec!["run".to_string()];
     h.extend(names.iter().map(|n| n.to_string()));
-    h.push(COLUMNS[0].0.into());
-    h.push(COLUMNS[1].0.into());
+    h.push(COLUMNS[0].0.clone());
+    h.push(COLUMNS[1].0.clone());
     h.push("status".into());
-    h.extend(COLUMNS[2..].iter().map(|c| c.0.to_string()));
+    h.extend(COLUMNS[2..].iter().map(|c| c.0.clone()));
     h
 }
 
@@ -248,22 +223,9 @@ pub(super) fn write_csv(p: &Path, names: &[&str], runs: &[Run], rows: &[Row]) ->
 
 /// The table as Apache Parquet: one row group, plain columns (no compression), DOUBLE, INT64,
 /// BOOLEAN and UTF-8 BYTE_ARRAY columns; the result columns are OPTIONAL (null in a failed
-/// row).
-pub(super) fn write_parquet(
-    p: &Path,
-    spec: &Spec,
-    runs: &[Run],
-    rows: &[Row],
-) -> Result<(), Error> {
-    use parquet::basic::{LogicalType, Repetition, Type as Physical};
-    use parquet::data_type::{BoolType, ByteArray, ByteArrayType, DoubleType, Int64Type};
-    use parquet::file::properties::WriterProperties;
-    use parquet::file::writer::SerializedFileWriter;
-    use parquet::schema::types::Type;
-    let pe = |e: parquet::errors::ParquetError| Error::new(format!("{}: {e}", p.display()));
-    let names = spec.names();
-    let header = header(&names);
-    // The type of each column, from the first row's cells where they are set.
+/// The type of each column of the table: the run, the varied values (from the first run's
+/// values), then the result columns.
+fn column_kinds(names: &[&str], runs: &[Run]) -> Vec<Kind> {
     let mut kinds: Vec<Kind> = vec![Kind::Integer];
     for (k, _) in names.iter().enumerate() {
         let int = runs
@@ -275,10 +237,21 @@ pub(super) fn write_parquet(
     kinds.push(COLUMNS[1].2);
     kinds.push(Kind::Text);
     kinds.extend(COLUMNS[2..].iter().map(|c| c.2));
-    let required = 1 + names.len();
+    kinds
+}
+
+/// The Parquet schema of the table: the first `required` columns and `status` are required,
+/// the results optional (null in a failed run's row).
+fn parquet_schema(
+    header: &[String],
+    kinds: &[Kind],
+    required: usize,
+) -> Result<parquet::schema::types::Type, parquet::errors::ParquetError> {
+    use parquet::basic::{LogicalType, Repetition, Type as Physical};
+    use parquet::schema::types::Type;
     let fields = header
         .iter()
-        .zip(&kinds)
+        .zip(kinds)
         .enumerate()
         .map(|(c, (name, kind))| {
             let (phys, logical) = match kind {
@@ -298,12 +271,76 @@ pub(super) fn write_parquet(
                 .build()
                 .map(Arc::new)
         })
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(pe)?;
-    let schema = Type::group_type_builder("sweep")
+        .collect::<Result<Vec<_>, _>>()?;
+    Type::group_type_builder("sweep")
         .with_fields(fields)
         .build()
-        .map_err(pe)?;
+}
+
+/// Writes one column's cells of type `kind` (`def`: the definition levels of an optional one).
+fn write_column<'c>(
+    col: &mut parquet::file::writer::SerializedColumnWriter<'_>,
+    kind: Kind,
+    cells: impl Iterator<Item = &'c Cell>,
+    def: Option<&[i16]>,
+) -> Result<usize, parquet::errors::ParquetError> {
+    use parquet::data_type::{BoolType, ByteArray, ByteArrayType, DoubleType, Int64Type};
+    match kind {
+        Kind::Real => {
+            let v: Vec<f64> = cells
+                .filter_map(|x| match x {
+                    Cell::F(f) => Some(*f),
+                    Cell::I(i) => Some(*i as f64),
+                    _ => None,
+                })
+                .collect();
+            col.typed::<DoubleType>().write_batch(&v, def, None)
+        }
+        Kind::Integer => {
+            let v: Vec<i64> = cells
+                .filter_map(|x| match x {
+                    Cell::I(i) => Some(*i),
+                    _ => None,
+                })
+                .collect();
+            col.typed::<Int64Type>().write_batch(&v, def, None)
+        }
+        Kind::Boolean => {
+            let v: Vec<bool> = cells
+                .filter_map(|x| match x {
+                    Cell::B(b) => Some(*b),
+                    _ => None,
+                })
+                .collect();
+            col.typed::<BoolType>().write_batch(&v, def, None)
+        }
+        Kind::Text => {
+            let v: Vec<ByteArray> = cells
+                .filter_map(|x| match x {
+                    Cell::S(s) => Some(ByteArray::from(s.as_str())),
+                    _ => None,
+                })
+                .collect();
+            col.typed::<ByteArrayType>().write_batch(&v, def, None)
+        }
+    }
+}
+
+/// row).
+pub(super) fn write_parquet(
+    p: &Path,
+    spec: &Spec,
+    runs: &[Run],
+    rows: &[Row],
+) -> Result<(), Error> {
+    use parquet::file::properties::WriterProperties;
+    use parquet::file::writer::SerializedFileWriter;
+    let pe = |e: parquet::errors::ParquetError| Error::new(format!("{}: {e}", p.display()));
+    let names = spec.names();
+    let header = header(&names);
+    let kinds = column_kinds(&names, runs);
+    let required = 1 + names.len();
+    let schema = parquet_schema(&header, &kinds, required).map_err(pe)?;
     let props = WriterProperties::builder()
         .set_created_by(format!("crashsim {}", env!("CARGO_PKG_VERSION")))
         .build();
@@ -320,46 +357,7 @@ pub(super) fn write_parquet(
         let cells = table.iter().map(|r| &r[c]);
         let def: Vec<i16> = cells.clone().map(|x| i16::from(*x != Cell::Null)).collect();
         let def = (c >= required && header[c] != "status").then_some(def.as_slice());
-        match kinds[c] {
-            Kind::Real => {
-                let v: Vec<f64> = cells
-                    .filter_map(|x| match x {
-                        Cell::F(f) => Some(*f),
-                        Cell::I(i) => Some(*i as f64),
-                        _ => None,
-                    })
-                    .collect();
-                col.typed::<DoubleType>().write_batch(&v, def, None)
-            }
-            Kind::Integer => {
-                let v: Vec<i64> = cells
-                    .filter_map(|x| match x {
-                        Cell::I(i) => Some(*i),
-                        _ => None,
-                    })
-                    .collect();
-                col.typed::<Int64Type>().write_batch(&v, def, None)
-            }
-            Kind::Boolean => {
-                let v: Vec<bool> = cells
-                    .filter_map(|x| match x {
-                        Cell::B(b) => Some(*b),
-                        _ => None,
-                    })
-                    .collect();
-                col.typed::<BoolType>().write_batch(&v, def, None)
-            }
-            Kind::Text => {
-                let v: Vec<ByteArray> = cells
-                    .filter_map(|x| match x {
-                        Cell::S(s) => Some(ByteArray::from(s.as_str())),
-                        _ => None,
-                    })
-                    .collect();
-                col.typed::<ByteArrayType>().write_batch(&v, def, None)
-            }
-        }
-        .map_err(pe)?;
+        write_column(&mut col, kinds[c], cells, def).map_err(pe)?;
         col.close().map_err(pe)?;
         c += 1;
     }
