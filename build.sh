@@ -5,8 +5,10 @@
 #                       package dist/*.fmu, validate each with fmpy, write the cross-check
 #                       references dist/<id>_ref.csv, ... and build the wheel dist/crashsim_fmpy-*.whl
 #   ./build.sh test     all of the above, then every test: cargo fmt/clippy/test and the fmpy tests
-#   ./build.sh run      all of the above, then the paper's study: results/*.csv, summary.json,
-#                       summary.md and the figures in results/figures/
+#   ./build.sh run      only what the paper's study needs (the three FMUs, dist/crash.ssp, the
+#                       master), then the study: results/*.csv, summary.json, summary.md and
+#                       the figures in results/figures/ (no crash.fmu, fixtures, references or
+#                       wheel, which the tests and the package need)
 set -euo pipefail
 cd "$(dirname "$0")"
 ROOT=$(pwd)
@@ -15,6 +17,12 @@ PY="$VENV/bin/python"
 PYISOMME_VENV="${PYISOMME_VENV:-$ROOT/.venv-pyisomme}"   # pyisomme's own venv (tests only)
 
 log() { printf '\n==> %s\n' "$*"; }
+
+MODE="${1:-build}"
+case "$MODE" in
+    build | test | run) ;;
+    *) echo "usage: ./build.sh [build|test|run]" >&2; exit 2 ;;
+esac
 
 # The FMUs: fmus.txt, one modelIdentifier a line (`#` comments); FMU <id> is the crate fmu-<id>/
 # with library <id>, packaged as dist/<id>.fmu.
@@ -76,7 +84,8 @@ install_prerequisites() {
     fi
     # pyisomme for tests/test_criteria.py, in a venv of its own: it pins numpy ~= 1.26 and
     # matplotlib ~= 3.7, which the venv above cannot hold (tests/requirements-pyisomme.txt).
-    if ! cmp -s tests/requirements-pyisomme.txt "$PYISOMME_VENV/.requirements.installed"; then
+    # Only the tests use it.
+    if [[ $MODE != run ]] && ! cmp -s tests/requirements-pyisomme.txt "$PYISOMME_VENV/.requirements.installed"; then
         log "installing pyisomme in $PYISOMME_VENV (tests/requirements-pyisomme.txt)"
         [[ -x "$PYISOMME_VENV/bin/python" ]] || python3 -m venv "$PYISOMME_VENV"
         "$PYISOMME_VENV/bin/python" -m pip install -q --disable-pip-version-check \
@@ -98,6 +107,9 @@ build() {
     fmu_cargo build
     log "building the master (release)"
     cargo build --release --locked -p crashsim
+    # The staleness check of the generated files is for a changed tree (build, test); the study
+    # runs the committed ones.
+    [[ $MODE == run ]] && return
     log "checking the generated files (modelDescription.xml, variables.md of each FMU, README, SSP)"
     cargo run --release --locked -q -p fmu-tools --bin gen-model-descriptions -- --check
 }
@@ -237,6 +249,7 @@ validate() {
     for id in "${FMUS[@]}"; do
         "$VENV/bin/fmpy" validate "dist/$id.fmu"
     done
+    [[ $MODE == run ]] && return
     for id in "${SYSTEMS[@]}"; do
         "$VENV/bin/fmpy" validate "dist/$id.fmu"
     done
@@ -306,12 +319,16 @@ install_prerequisites
 build
 package
 package_ssp
-for id in "${SYSTEMS[@]}"; do package_system "$id"; done
-package_fixtures
+if [[ $MODE != run ]]; then
+    for id in "${SYSTEMS[@]}"; do package_system "$id"; done
+    package_fixtures
+fi
 validate
-references
-wheel
-case "${1:-build}" in
+if [[ $MODE != run ]]; then
+    references
+    wheel
+fi
+case "$MODE" in
     build) ;;
     test) run_tests ;;
     run)
@@ -320,5 +337,4 @@ case "${1:-build}" in
         log "figures (results/figures)"
         "$PY" tools/plot_study.py results
         ;;
-    *) echo "usage: ./build.sh [build|test|run]" >&2; exit 2 ;;
 esac
