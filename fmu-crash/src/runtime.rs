@@ -18,7 +18,7 @@
 //! unpacked into.
 
 use crate::layout::{self, layout};
-use crashsim::engine::{Fmus, Overrides, Plan, SavedSystem, Settings, System};
+use crashsim::engine::{logging, Fmus, Overrides, Plan, SavedSystem, Settings, System};
 use crashsim::study::Scenario;
 use fmi2cs::{Io, VarType};
 use serde::{Deserialize, Serialize};
@@ -218,20 +218,16 @@ fn json_value(ty: VarType, x: f64) -> serde_json::Value {
 }
 
 /// A crashsim error as crash.fmu reports it, with the last error an inner FMU logged on this
-/// thread (crashsim's own logger, which would add it, is replaced by [`Forward`]).
+/// thread if the error does not say it already (crashsim's instance calls add it themselves).
 fn err(e: crashsim::Error) -> String {
-    match LAST_ERROR.with(|l| l.borrow_mut().take()) {
+    match logging::take_last_error() {
         Some(m) if !e.0.contains(&m) => format!("{} ({m})", e.0),
         _ => e.0,
     }
 }
 
 fn clear_last_error() {
-    LAST_ERROR.with(|l| *l.borrow_mut() = None);
-}
-
-thread_local! {
-    static LAST_ERROR: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
+    logging::clear_last_error();
 }
 
 impl Runtime {
@@ -547,41 +543,17 @@ fn write_row(io: &mut Io, row: &[f64], columns: &[Option<usize>], v0: f64, barri
     }
 }
 
-/// Passes the inner FMUs' messages (and crashsim's warnings) on to the calling instance's
-/// logger, each with the name of the component it comes from.
-struct Forward;
-
-static FORWARD: Forward = Forward;
-
-impl log::Log for Forward {
-    fn enabled(&self, metadata: &log::Metadata) -> bool {
-        metadata.level() <= log::Level::Info
-    }
-
-    fn log(&self, record: &log::Record) {
-        if !self.enabled(record.metadata()) {
-            return;
-        }
-        let msg = format!("{}: {}", record.target(), record.args());
-        if record.level() == log::Level::Error {
-            LAST_ERROR.with(|l| *l.borrow_mut() = Some(msg.clone()));
-        }
-        match record.level() {
-            log::Level::Error => fmi2cs::context::error(&msg),
-            log::Level::Warn => fmi2cs::context::warning(&msg),
-            _ => fmi2cs::context::info(&msg),
-        };
-    }
-
-    fn flush(&self) {}
+/// The inner FMUs' messages, passed on to the outer master's logger.
+fn forward(level: log::Level, msg: &str) {
+    match level {
+        log::Level::Error => fmi2cs::context::error(msg),
+        log::Level::Warn => fmi2cs::context::warning(msg),
+        _ => fmi2cs::context::info(msg),
+    };
 }
 
-/// Installs the forwarding logger (once per process, before crashsim would install its own).
+/// Installs crashsim's logger forwarding to the outer master's (once per process, before
+/// crashsim would install it writing to stderr).
 pub fn install_logger() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        if log::set_logger(&FORWARD).is_ok() {
-            log::set_max_level(log::LevelFilter::Info);
-        }
-    });
+    logging::init_forwarding(forward);
 }
