@@ -99,7 +99,7 @@ fn write_study(md: &mut String, res: &StudyResult) {
     let _ = writeln!(
         md,
         "Validation + cases 1-5 with their initial-speed searches, one thread, CSV off \
-         (`run_scenario(plan, s, None, None)`). The study is {} co-simulation runs, \
+         (`study::run(plan, s, &mut Fmus, Record::Peaks)`). The study is {} co-simulation runs, \
          {:.1} s simulated, {} communication steps of 1 ms (counted by the monolithic \
          master, which makes the same runs). Runs alternate co-simulation / monolithic.\n",
         res.work.runs, res.work.simulated_s, res.work.steps

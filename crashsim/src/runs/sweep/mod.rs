@@ -4,9 +4,9 @@
 //! A sweep is a base scenario (the scenario JSON the study reads) and what to vary: scenario
 //! fields (`impact_speed`, `case`, `precrash_time`, `after_impact`, `communication_step`) and FMU
 //! parameters (`component.variable`), on a full grid or a Latin hypercube with a seed
-//! ([`Spec`], [`Spec::runs`]). Each run is the study's: [`study::run_scenario`] (the initial-speed
-//! search and the full run), then the criteria run ([`study::criteria_record`]) evaluated in
-//! memory; its row holds the values of [`study::summary_json`], flattened ([`COLUMNS`]), so a
+//! ([`Spec`], [`Spec::runs`]). Each run is the study's: [`study::run`] (the initial-speed
+//! search and the full run) with [`study::Record::Criteria`], the criteria run from the states
+//! at the impact evaluated in memory, as the study makes it; its row holds the values of [`study::summary_json`], flattened ([`COLUMNS`]), so a
 //! row equals the summary of the same scenario in a study, bit for bit.
 //!
 //! The runs are made by worker processes (`crashsim sweep-worker`, one per job slot, each
