@@ -42,7 +42,7 @@ pub struct Outcome {
     pub rebound_speed: f64,
     /// The scenario's case reached the controller ([`case_reaches_controller`]).
     pub case_applied: bool,
-    /// The injury criteria of the scenario's criteria run ([`criteria_outputs`]), if made.
+    /// The injury criteria of the scenario's criteria run, if made.
     pub criteria: Option<serde_json::Value>,
 }
 

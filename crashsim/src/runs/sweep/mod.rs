@@ -14,7 +14,7 @@
 //! becomes a row with that error, and the worker is restarted. A failed run is a row whose
 //! `status` is the error, never an abort.
 //!
-//! The result folder follows the study's rule ([`crate::outdir`]): complete or absent. The
+//! The result folder follows the study's rule ([`super::outdir`]): complete or absent. The
 //! rows finished so far are in a journal in the staging folder (`journal.jsonl`, every value
 //! as its bits); a sweep that is stopped (a signal, an error) or killed leaves `DIR` as it
 //! was and its journal beside it, and the next sweep into the same `DIR` takes up the
@@ -38,7 +38,7 @@ pub use design::{latin_hypercube, SplitMix64};
 pub use fingerprint::fingerprint;
 pub use journal::{cells_of_summary, Row};
 pub use spec::{run_key, Design, Num, Run, Spec, MAX_RUNS};
-pub use table::{header, Cell, Kind, COLUMNS, NOT_COLUMNS};
+pub use table::{header, Cell, Column, Kind, COLUMNS, CRITERIA_COLUMNS, NOT_COLUMNS};
 
 use super::outdir::ResultDir;
 use super::pool::{Answer, Job, Pool, Stop};

@@ -201,7 +201,7 @@ impl Spec {
         }
     }
 
-    /// The runs of the sweep, in order; `fingerprint` (of the system, [`fingerprint`]) goes
+    /// The runs of the sweep, in order; `fingerprint` (of the system, [`super::fingerprint`]) goes
     /// into each run's key.
     pub fn runs(&self, plan: &Plan, fingerprint: &str) -> Result<Vec<Run>, Error> {
         let ints: Vec<bool> = self
