@@ -20,6 +20,27 @@ fn plan() -> Plan {
     Plan::new(&System::read(&p).unwrap()).unwrap()
 }
 
+/// The settings of a run from 0 to `stop` s at 1 ms steps, with input derivatives.
+fn ms(stop: f64) -> Settings {
+    Settings {
+        start: 0.0,
+        stop,
+        step: 1e-3,
+        input_derivatives: true,
+    }
+}
+
+/// Every row of a run of `plan` through its FMUs.
+fn rows(plan: &Plan, ov: &[Override], settings: Settings, r: Refinement) -> Vec<(f64, Vec<f64>)> {
+    let mut v: Vec<(f64, Vec<f64>)> = Vec::new();
+    cosim::run(plan, &ov.to_vec(), settings, r, &mut Fmus, &mut |t, row| {
+        v.push((t, row.to_vec()));
+        Ok(())
+    })
+    .unwrap();
+    v
+}
+
 #[test]
 fn refined_run_is_the_plain_run_up_to_the_refinement() {
     let plan = plan();
@@ -27,42 +48,13 @@ fn refined_run_is_the_plain_run_up_to_the_refinement() {
         Override::new("vehicle", "v0", Value::Real(15.0)),
         Override::new("vehicle", "barrier_distance", Value::Real(0.0)),
     ];
-    let settings = Settings {
-        start: 0.0,
-        stop: 0.1,
-        step: 1e-3,
-        input_derivatives: true,
-    };
-    let mut plain: Vec<(f64, Vec<f64>)> = Vec::new();
-    cosim::run(
-        &plan,
-        &ov,
-        settings,
-        Refinement::None,
-        &mut Fmus,
-        &mut |t, r| {
-            plain.push((t, r.to_vec()));
-            Ok(())
-        },
-    )
-    .unwrap();
-    let mut fine: Vec<(f64, Vec<f64>)> = Vec::new();
+    let settings = ms(0.1);
+    let plain = rows(&plan, &ov, settings, Refinement::None);
     let refine = Refine {
         from: 0.05,
         step: 1e-4,
     };
-    cosim::run(
-        &plan,
-        &ov,
-        settings,
-        Refinement::Instead(refine),
-        &mut Fmus,
-        &mut |t, r| {
-            fine.push((t, r.to_vec()));
-            Ok(())
-        },
-    )
-    .unwrap();
+    let fine = rows(&plan, &ov, settings, Refinement::Instead(refine));
     assert_eq!(fine.len(), 51 + 500);
     for k in 0..=50 {
         assert_eq!(fine[k], plain[k], "communication point {k}");
@@ -100,38 +92,13 @@ fn refined_run_from_saved_states_is_the_refined_run() {
         Override::new("vehicle", "barrier_distance", Value::Real(0.2)),
         Override::new("controller", "case", Value::Integer(2)),
     ];
-    let settings = Settings {
-        start: 0.0,
-        stop: 0.2,
-        step: 1e-3,
-        input_derivatives: true,
-    };
+    let settings = ms(0.2);
     let refine = Refine {
         from: 0.05,
         step: 1e-4,
     };
-    let rows = |f: &mut dyn FnMut(&mut cosim::Rows)| {
-        let mut v: Vec<(f64, Vec<f64>)> = Vec::new();
-        f(&mut |t, r| {
-            v.push((t, r.to_vec()));
-            Ok(())
-        });
-        v
-    };
-    let plain = rows(&mut |s| {
-        cosim::run(&plan, &ov, settings, Refinement::None, &mut Fmus, s).unwrap();
-    });
-    let refined = rows(&mut |s| {
-        cosim::run(
-            &plan,
-            &ov,
-            settings,
-            Refinement::Instead(refine),
-            &mut Fmus,
-            s,
-        )
-        .unwrap();
-    });
+    let plain = rows(&plan, &ov, settings, Refinement::None);
+    let refined = rows(&plan, &ov, settings, Refinement::Instead(refine));
     let (mut main, mut fine) = (Vec::new(), Vec::new());
     let mut branch = |t: f64, r: &[f64]| {
         fine.push((t, r.to_vec()));
@@ -167,12 +134,7 @@ fn the_search_plan_leaves_the_occupant_out_and_changes_no_vehicle_output() {
         Override::new("vehicle", "barrier_distance", Value::Real(1e6)),
         Override::new("controller", "case", Value::Integer(5)),
     ];
-    let settings = Settings {
-        start: 0.0,
-        stop: 0.3,
-        step: 1e-3,
-        input_derivatives: true,
-    };
+    let settings = ms(0.3);
     let cols = search.columns();
     let at: Vec<usize> = cols
         .iter()
