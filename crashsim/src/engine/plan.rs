@@ -174,8 +174,8 @@ impl Plan {
     /// listed.
     pub fn instantiate_each(&self) -> Result<(), Error> {
         let mut problems = Vec::new();
-        for (fmu, name) in self.fmus.iter().zip(&self.names) {
-            if let Err(e) = super::instance::Instance::new(Arc::clone(fmu), name, false) {
+        for (i, name) in self.names.iter().enumerate() {
+            if let Err(e) = super::unit::Units::make(&mut super::unit::Fmus, self, i) {
                 problems.push(format!("component {name}: {e}"));
             }
         }

@@ -5,12 +5,11 @@
 //! records each call through [`TracedUnits`]; the pool reads the record when a worker dies by a
 //! signal or exits without its reply, and names the component, the last FMI call and the time.
 
-use crate::engine::{Instance, Plan, Unit, Units};
+use crate::engine::{Fmus, Plan, Unit, Units};
 use crate::Error;
 use std::os::unix::io::AsRawFd;
 use std::path::Path;
 use std::sync::atomic::{AtomicPtr, AtomicU64, Ordering};
-use std::sync::Arc;
 
 /// The FMI calls the record names.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -181,7 +180,7 @@ pub fn read(path: &Path) -> Option<(Option<usize>, Call, bool, f64)> {
 /// An FMU instance whose calls are recorded ([`trace`]); errors of calls other than
 /// `fmi2DoStep` (which the algorithm dates itself) get the simulation time.
 struct Traced {
-    inner: std::mem::ManuallyDrop<Instance>,
+    inner: std::mem::ManuallyDrop<Box<dyn Unit>>,
     index: u64,
     /// The instance's simulation time: the start, then the end of each step done.
     time: f64,
@@ -193,7 +192,7 @@ impl Traced {
     /// Instantiates component `i` of `plan`, recorded as component `index` of the system.
     fn new(plan: &Plan, i: usize, index: usize) -> Result<Traced, Error> {
         enter(index as u64, Call::Instantiate, 0.0);
-        let inner = Instance::new(Arc::clone(&plan.fmus[i]), &plan.names[i], false)?;
+        let inner = Fmus.make(plan, i)?;
         leave();
         Ok(Traced {
             inner: std::mem::ManuallyDrop::new(inner),
@@ -206,11 +205,11 @@ impl Traced {
     fn call<R>(
         &mut self,
         call: Call,
-        f: impl FnOnce(&mut Instance) -> Result<R, Error>,
+        f: impl FnOnce(&mut dyn Unit) -> Result<R, Error>,
     ) -> Result<R, Error> {
         let t = self.time;
         enter(self.index, call, t);
-        let r = f(&mut self.inner);
+        let r = f(&mut **self.inner);
         leave();
         r.map_err(|e| Error::new(format!("at t = {t}: {e}")))
     }
@@ -240,7 +239,7 @@ impl Unit for Traced {
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
         enter(self.index, Call::DoStep, t);
         // The algorithm prefixes a failed step with its time.
-        let r = Unit::do_step(&mut *self.inner, t, h);
+        let r = self.inner.do_step(t, h);
         leave();
         if r.is_ok() {
             self.time = t + h;
