@@ -40,8 +40,11 @@ pub(super) struct Grid {
     pub(super) steps: u64,
     /// `t_steps`, the stop time the FMUs are told.
     pub(super) stop: f64,
-    /// `(k_s, t_s, h_f)`.
-    pub(super) fine: Option<(u64, f64, f64)>,
+    /// `k_s` (`u64::MAX` without a refinement: every value of the grid is initialized, so that
+    /// no comparison reads the unused payload of an `Option`), `t_s` and `h_f`.
+    pub(super) ks: u64,
+    ts: f64,
+    hf: f64,
 }
 
 impl Grid {
@@ -66,7 +69,9 @@ impl Grid {
             h,
             steps,
             stop: start + steps as f64 * h,
-            fine: None,
+            ks: u64::MAX,
+            ts: stop,
+            hf: h,
         };
         if let Some(Refine { from, step: hf }) = refine {
             let ks = ((from - start) / h).round();
@@ -86,23 +91,25 @@ impl Grid {
             let nf = ((stop - ts) / hf - 1e-9).ceil().max(0.0) as u64;
             grid.steps = ks as u64 + nf;
             grid.stop = ts + nf as f64 * hf;
-            grid.fine = Some((ks as u64, ts, hf));
+            (grid.ks, grid.ts, grid.hf) = (ks as u64, ts, hf);
         }
         Ok(grid)
     }
 
     pub(super) fn time(&self, k: u64) -> f64 {
-        match self.fine {
-            Some((ks, ts, hf)) if k >= ks => ts + (k - ks) as f64 * hf,
-            _ => self.start + k as f64 * self.h,
+        if k >= self.ks {
+            self.ts + (k - self.ks) as f64 * self.hf
+        } else {
+            self.start + k as f64 * self.h
         }
     }
 
     /// The length of communication step `k` (from `t_k`).
     pub(super) fn step(&self, k: u64) -> f64 {
-        match self.fine {
-            Some((ks, _, hf)) if k >= ks => hf,
-            _ => self.h,
+        if k >= self.ks {
+            self.hf
+        } else {
+            self.h
         }
     }
 }

@@ -101,17 +101,18 @@ pub fn run(
     let mut system = Coupled::new(plan, made, &settings);
     system.initialize(plan, grid.start)?;
     sink(grid.start, &system.curr)?;
-    let ks = branch.map(|b| b.fine.expect("a refined grid").0);
+    // Where the branch starts (never, without one).
+    let ks = branch.map_or(u64::MAX, |b| b.ks);
     let mut saved = None;
     for k in 0..grid.steps {
-        if Some(k) == ks {
+        if k == ks {
             saved = system.save(grid.time(k))?;
         }
         system.step(plan, grid.time(k), grid.step(k))?;
         sink(grid.time(k + 1), &system.curr)?;
     }
-    let ran = match (branch, ks, branch_rows.as_mut()) {
-        (Some(fine), Some(ks), Some(rows)) => match saved {
+    let ran = match (branch, branch_rows.as_mut()) {
+        (Some(fine), Some(rows)) => match saved {
             Some(row) => {
                 system.restore(row, fine.time(ks))?;
                 rows(fine.time(ks), &system.curr)?;
