@@ -37,11 +37,19 @@ pub struct Pool<'a> {
     pub names: &'a [String],
 }
 
-/// A job's answer: its worker's reply line, or what the worker's death says.
+/// A job's answer: its worker's reply line, or its worker's death.
 #[derive(Debug)]
 pub enum Answer {
     Reply(String),
-    Died(String),
+    Died(Death),
+}
+
+/// How a worker died while making a job.
+#[derive(Debug)]
+pub struct Death {
+    pub status: std::process::ExitStatus,
+    /// What its exit status and call record say ([`child::death`]).
+    pub what: String,
 }
 
 /// What the slots send: a job's index, its answer and its seconds, or an error of the pool.
@@ -219,7 +227,8 @@ impl Shared<'_> {
             .child
             .wait()
             .map_err(|e| Error::new(format!("waiting for a worker process: {e}")))?;
-        Ok(Answer::Died(child::death(status, &record, self.pool.names)))
+        let what = child::death(status, &record, self.pool.names);
+        Ok(Answer::Died(Death { status, what }))
     }
 
     fn spawn(&self) -> Result<Worker, Error> {

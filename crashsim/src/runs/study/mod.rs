@@ -136,7 +136,7 @@ fn run_scenarios(
         let sc = &list[i];
         let r = match answer {
             Answer::Reply(line) => wire::read(&sc.id, &line),
-            Answer::Died(what) => Err(wire::in_scenario(&sc.id, &what)),
+            Answer::Died(d) => Err(wire::in_scenario(&sc.id, &d.what)),
         };
         if r.is_err() {
             // A failed scenario has no results: its partial CSV goes.

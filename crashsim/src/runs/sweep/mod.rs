@@ -257,10 +257,7 @@ pub fn run(opts: &Options) -> Result<Summary, Error> {
                     "the run's worker process gave a bad row".into(),
                 ),
             },
-            Answer::Died(what) => Row::failed(
-                &runs[i].key,
-                format!("the run's worker process died: {what}"),
-            ),
+            Answer::Died(d) => Row::failed(&runs[i].key, died(d.status)),
         };
         writeln!(journal, "{}", row.line(i))
             .and_then(|_| journal.flush())
@@ -317,6 +314,20 @@ pub fn run(opts: &Options) -> Result<Summary, Error> {
         taken,
         failed: rows.iter().filter(|r| r.status != "ok").count(),
     })
+}
+
+/// The error of a run whose worker died, as the Dask master names it too
+/// (`python/crashsim_fmpy/sweep.py`): both masters write the same rows.
+fn died(status: std::process::ExitStatus) -> String {
+    use std::os::unix::process::ExitStatusExt;
+    match (status.signal(), status.code()) {
+        (Some(sig), _) => format!(
+            "the run's worker process died ({})",
+            super::child::signal_name(sig)
+        ),
+        (None, Some(c)) => format!("the run's worker process exited with status {c} without a row"),
+        _ => "the run's worker process ended without a row".into(),
+    }
 }
 
 /// The finished row of each run, where there is one: a finished sweep's in DIR, a stopped
