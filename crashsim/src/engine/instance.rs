@@ -7,7 +7,7 @@
 use super::fmu::Fmu;
 use crate::Error;
 use fmi::fmi2::binding as b;
-use std::ffi::{CStr, CString};
+use std::ffi::CString;
 use std::sync::Arc;
 
 /// One instance of a loaded FMU.
@@ -263,11 +263,6 @@ unsafe extern "C" fn libc_free(p: *mut std::os::raw::c_void) {
         fn free(p: *mut std::os::raw::c_void);
     }
     free(p)
-}
-
-/// The instance name as a C string (for messages).
-pub fn c_name(s: &CStr) -> String {
-    s.to_string_lossy().into_owned()
 }
 
 /// FMU states as bytes, for a master that keeps them (crash.fmu composes its own FMU state of

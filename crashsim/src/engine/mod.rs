@@ -37,7 +37,7 @@ mod unit;
 
 pub use fmu::{Fmu, Ty, VarInfo};
 pub use grid::{Refine, Settings};
-pub use instance::{c_name, Instance};
+pub use instance::Instance;
 pub use plan::{Link, Override, Overrides, Plan};
 pub use ssd::Value;
 pub use system::{SavedSystem, System};
