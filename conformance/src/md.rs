@@ -1,6 +1,8 @@
-//! The model description: the facts of `fmu-<id>/modelDescription.xml` that the tests use.
+//! The model description: the facts of `fmu-<id>/modelDescription.xml` that the tests use, read
+//! by the master's reader.
 
 use crate::Vr;
+use crashsim::engine::md as engine;
 
 /// The base types of the variables: fmi2cs's own (an fmi2cs FMU has no String variables).
 pub use fmi2cs::VarType;
@@ -40,132 +42,56 @@ pub struct ModelDescription {
     pub vars: Vec<Var>,
 }
 
-type XmlNode<'a, 'i> = roxmltree::Node<'a, 'i>;
-
-/// The attribute `name` of element `n` (entities already resolved by the XML parser).
-fn attr<'a>(n: XmlNode<'a, '_>, name: &str) -> Result<&'a str, String> {
-    n.attribute(name)
-        .ok_or_else(|| format!("<{}> has no attribute {name}", n.tag_name().name()))
-}
-
-/// An `xs:boolean` attribute value.
-fn xs_bool(n: XmlNode, name: &str, value: &str) -> Result<bool, String> {
-    match value {
-        "true" | "1" => Ok(true),
-        "false" | "0" => Ok(false),
-        v => Err(format!(
-            "<{} {name}=\"{v}\">: not a boolean (allowed: true, false, 1, 0)",
-            n.tag_name().name()
+/// The base type of a variable of ours, or the error the suite reports for another.
+fn var_type(v: &engine::Var) -> Result<VarType, String> {
+    match v.ty {
+        engine::Ty::Real => Ok(VarType::Real),
+        engine::Ty::Integer => Ok(VarType::Integer),
+        engine::Ty::Boolean => Ok(VarType::Boolean),
+        other => Err(format!(
+            "ScalarVariable \"{}\": type <{}> is not supported (allowed: <Real>, <Integer>, <Boolean>)",
+            v.name,
+            other.name()
         )),
-    }
-}
-
-/// An optional numeric attribute; present but not a number is an error.
-fn number(n: XmlNode, name: &str) -> Result<Option<f64>, String> {
-    n.attribute(name)
-        .map(|v| {
-            v.trim()
-                .parse()
-                .map_err(|_| format!("<{} {name}=\"{v}\">: not a number", n.tag_name().name()))
-        })
-        .transpose()
-}
-
-/// The one child element `name` of `parent`.
-fn child<'a, 'i>(parent: XmlNode<'a, 'i>, name: &str) -> Result<XmlNode<'a, 'i>, String> {
-    let mut found = parent.children().filter(|n| n.has_tag_name(name));
-    match (found.next(), found.next()) {
-        (Some(n), None) => Ok(n),
-        (None, _) => Err(format!(
-            "<{}> has no <{name}> element",
-            parent.tag_name().name()
-        )),
-        (Some(_), Some(_)) => Err(format!(
-            "<{}> has more than one <{name}> element",
-            parent.tag_name().name()
-        )),
-    }
-}
-
-impl Var {
-    /// One `<ScalarVariable>` element with its type element (`<Real>`, `<Integer>`, `<Boolean>`).
-    fn parse(sv: XmlNode) -> Result<Var, String> {
-        let name = attr(sv, "name")?;
-        let ctx = |e: String| format!("ScalarVariable \"{name}\": {e}");
-        let vr_text = attr(sv, "valueReference").map_err(ctx)?;
-        let vr = vr_text.trim().parse().map_err(|_| {
-            ctx(format!(
-                "valueReference = \"{vr_text}\" is not an unsigned 32-bit integer (0..={})",
-                u32::MAX
-            ))
-        })?;
-        let types = [VarType::Real, VarType::Integer, VarType::Boolean];
-        let te = sv
-            .children()
-            .find(|n| n.is_element())
-            .ok_or_else(|| ctx("no type element (one of <Real>, <Integer>, <Boolean>)".into()))?;
-        let tag = te.tag_name().name();
-        let ty = types
-            .into_iter()
-            .find(|t| t.as_str() == tag)
-            .ok_or_else(|| {
-                ctx(format!(
-                    "type <{tag}> is not supported (allowed: <Real>, <Integer>, <Boolean>)"
-                ))
-            })?;
-        let start = match (ty, te.attribute("start")) {
-            (VarType::Boolean, Some(s)) => Some(xs_bool(te, "start", s).map_err(ctx)? as u8 as f64),
-            _ => number(te, "start").map_err(ctx)?,
-        };
-        Ok(Var {
-            name: name.to_string(),
-            vr,
-            ty,
-            causality: sv.attribute("causality").unwrap_or("local").to_string(),
-            variability: sv
-                .attribute("variability")
-                .unwrap_or("continuous")
-                .to_string(),
-            start,
-            min: number(te, "min").map_err(ctx)?,
-            max: number(te, "max").map_err(ctx)?,
-        })
     }
 }
 
 impl ModelDescription {
-    /// Reads the few facts the tests need from a modelDescription.xml, parsed as XML (any
-    /// layout, attribute order, quoting and entities). `Err` names what is missing or malformed.
+    /// The facts the tests need, read by the master's modelDescription reader
+    /// (`crashsim::engine::md`, any XML layout), with what the suite requires on top: a
+    /// `<DefaultExperiment>` with `stopTime` and `stepSize`, and Real, Integer and Boolean
+    /// variables only (an fmi2cs FMU has no others). `Err` names what is missing or malformed.
     pub fn parse(xml: &str) -> Result<ModelDescription, String> {
-        let doc =
-            roxmltree::Document::parse(xml).map_err(|e| format!("not well-formed XML: {e}"))?;
-        let root = doc.root_element();
-        if !root.has_tag_name("fmiModelDescription") {
-            return Err(format!(
-                "the root element is <{}>, not <fmiModelDescription>",
-                root.tag_name().name()
-            ));
-        }
-        let cs = child(root, "CoSimulation")?;
-        let de = child(root, "DefaultExperiment")?;
-        let vars = child(root, "ModelVariables")?
-            .children()
-            .filter(|n| n.has_tag_name("ScalarVariable"))
-            .map(Var::parse)
-            .collect::<Result<Vec<_>, _>>()?;
-        let required = |n: XmlNode, name: &str| {
-            number(n, name)?.ok_or_else(|| format!("<DefaultExperiment> has no attribute {name}"))
+        let md = engine::ModelDescription::parse(xml)?;
+        let de = md
+            .default_experiment
+            .ok_or("<fmiModelDescription> has no <DefaultExperiment> element")?;
+        let required = |x: Option<f64>, name: &str| {
+            x.ok_or_else(|| format!("<DefaultExperiment> has no attribute {name}"))
         };
+        let vars = md
+            .vars
+            .into_iter()
+            .map(|v| {
+                Ok(Var {
+                    ty: var_type(&v)?,
+                    name: v.name,
+                    vr: v.vr,
+                    causality: v.causality,
+                    variability: v.variability,
+                    start: v.start,
+                    min: v.min,
+                    max: v.max,
+                })
+            })
+            .collect::<Result<Vec<_>, String>>()?;
         Ok(ModelDescription {
-            guid: attr(root, "guid")?.to_string(),
-            model_identifier: attr(cs, "modelIdentifier")?.to_string(),
-            start_time: number(de, "startTime")?.unwrap_or(0.0),
-            stop_time: required(de, "stopTime")?,
-            step_size: required(de, "stepSize")?,
-            can_interpolate_inputs: match cs.attribute("canInterpolateInputs") {
-                Some(v) => xs_bool(cs, "canInterpolateInputs", v)?,
-                None => false,
-            },
+            guid: md.guid,
+            model_identifier: md.model_identifier,
+            start_time: de.start_time.unwrap_or(0.0),
+            stop_time: required(de.stop_time, "stopTime")?,
+            step_size: required(de.step_size, "stepSize")?,
+            can_interpolate_inputs: md.can_interpolate_inputs,
             vars,
         })
     }
@@ -247,33 +173,20 @@ mod tests {
     }
 
     #[test]
-    fn malformed_descriptions_are_refused_naming_what_is_wrong() {
-        // (ONE_LINE with `from` replaced by `to`, or the whole text where `from` is empty.)
+    fn the_suite_refuses_what_it_cannot_test_naming_it() {
+        // (ONE_LINE with `from` replaced by `to`; the reader's own refusals are tested in
+        // crashsim::engine::md.)
         let cases = [
-            ("", "<fmiModelDescription guid='g'>", "not well-formed XML"),
-            ("", "<fmu/>", "the root element is <fmu>, not <fmiModelDescription>"),
-            ("guid='{a&quot;b}'", "", "<fmiModelDescription> has no attribute guid"),
-            ("CoSimulation", "ModelExchange", "<fmiModelDescription> has no <CoSimulation> element"),
+            ("<DefaultExperiment stepSize='1e-3' stopTime=' 2 '/>", "",
+                "<fmiModelDescription> has no <DefaultExperiment> element"),
             ("stepSize='1e-3'", "", "<DefaultExperiment> has no attribute stepSize"),
-            ("' 2 '", "'soon'", "<DefaultExperiment stopTime=\"soon\">: not a number"),
-            ("canInterpolateInputs='1'", "canInterpolateInputs='yes'",
-                "<CoSimulation canInterpolateInputs=\"yes\">: not a boolean (allowed: true, false, 1, 0)"),
-            ("valueReference='3'", "valueReference='-3'",
-                "ScalarVariable \"x<1>\": valueReference = \"-3\" is not an unsigned 32-bit integer (0..=4294967295)"),
+            ("stopTime=' 2 '", "", "<DefaultExperiment> has no attribute stopTime"),
             ("<Integer/>", "<String/>",
                 "ScalarVariable \"k\": type <String> is not supported (allowed: <Real>, <Integer>, <Boolean>)"),
-            ("<Integer/>", "", "ScalarVariable \"k\": no type element"),
-            ("start='0.5'", "start='half'", "ScalarVariable \"x<1>\": <Real start=\"half\">: not a number"),
-            ("start='true'", "start='yes'", "ScalarVariable \"on\": <Boolean start=\"yes\">: not a boolean"),
-            ("<ModelVariables>", "<DefaultExperiment stopTime='1' stepSize='1'/><ModelVariables>",
-                "<fmiModelDescription> has more than one <DefaultExperiment> element"),
+            ("' 2 '", "'soon'", "<DefaultExperiment stopTime=\"soon\">: not a number"),
         ];
         for (from, to, want) in cases {
-            let xml = if from.is_empty() {
-                to.to_string()
-            } else {
-                ONE_LINE.replace(from, to)
-            };
+            let xml = ONE_LINE.replace(from, to);
             assert_ne!(xml, ONE_LINE, "{from:?} is not in the sample");
             let e = ModelDescription::parse(&xml).expect_err(want);
             assert!(e.contains(want), "{e:?} does not contain {want:?}");

@@ -93,7 +93,10 @@ fn model_description_that_does_not_parse() {
     z.write_all(b"<fmiModelDescription fmiVersion=\"2.0\" <<< broken")
         .unwrap();
     z.finish().unwrap();
-    assert_names(&plan_error(d.path()), &["abs.fmu", "cannot import"]);
+    assert_names(
+        &plan_error(d.path()),
+        &["abs.fmu", "modelDescription.xml: not well-formed XML"],
+    );
 }
 
 #[test]

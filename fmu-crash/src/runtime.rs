@@ -182,27 +182,12 @@ fn interface_of(path: &std::path::Path) -> Result<Interface, String> {
         &mut xml,
     )
     .map_err(|e| what(&e))?;
-    let doc = roxmltree::Document::parse(&xml).map_err(|e| what(&e))?;
-    let cs = doc.descendants().find(|n| n.has_tag_name("CoSimulation"));
-    let flag = |name: &str| cs.and_then(|n| n.attribute(name)) == Some("true");
-    let model_identifier = cs
-        .and_then(|n| n.attribute("modelIdentifier"))
-        .unwrap_or("")
-        .to_string();
-    let vars = doc
-        .descendants()
-        .filter(|n| n.has_tag_name("ScalarVariable"))
-        .map(|n| {
-            (
-                n.attribute("name").unwrap_or("").to_string(),
-                n.attribute("causality").unwrap_or("local").to_string(),
-            )
-        })
-        .collect();
+    let md = crashsim::engine::md::ModelDescription::parse(&xml)
+        .map_err(|e| what(&format!("modelDescription.xml: {e}")))?;
     Ok(Interface {
-        model_identifier,
-        vars,
-        can_serialize_state: flag("canGetAndSetFMUstate") && flag("canSerializeFMUstate"),
+        can_serialize_state: md.can_get_and_set_fmu_state && md.can_serialize_fmu_state,
+        model_identifier: md.model_identifier,
+        vars: md.vars.into_iter().map(|v| (v.name, v.causality)).collect(),
     })
 }
 

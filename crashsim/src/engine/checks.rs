@@ -1,7 +1,8 @@
 //! The checks of a plan: every FMU loaded, the SSD's connectors, connections and parameter
 //! bindings against them.
 
-use super::fmu::{Fmu, Ty, VarInfo};
+use super::fmu::Fmu;
+use super::md::{Ty, Var};
 use super::plan::Link;
 use super::ssd::{Component, Connection, System, Value};
 use crate::Error;
@@ -21,7 +22,7 @@ pub(super) fn load_fmus(system: &System) -> Result<Vec<Fmu>, Error> {
 }
 
 /// The outputs of an FMU that a run records: every Real, Integer and Boolean output.
-pub(super) fn recorded_outputs(fmu: &Fmu) -> Vec<VarInfo> {
+pub(super) fn recorded_outputs(fmu: &Fmu) -> Vec<Var> {
     fmu.vars
         .iter()
         .filter(|v| v.causality == "output" && matches!(v.ty, Ty::Real | Ty::Integer | Ty::Boolean))
@@ -81,7 +82,7 @@ pub(super) fn check_connectors(system: &System, fmus: &[Fmu], problems: &mut Vec
 pub(super) fn link_connections(
     system: &System,
     fmus: &[Fmu],
-    outputs: &[Vec<VarInfo>],
+    outputs: &[Vec<Var>],
     problems: &mut Vec<String>,
 ) -> Vec<Vec<Link>> {
     let index: HashMap<&str, usize> = system
@@ -126,7 +127,7 @@ fn link<'f>(
     k: &Connection,
     index: &HashMap<&str, usize>,
     fmus: &'f [Fmu],
-) -> Result<(usize, usize, &'f VarInfo, &'f VarInfo), String> {
+) -> Result<(usize, usize, &'f Var, &'f Var), String> {
     let component = |name: &str| {
         index
             .get(name)

@@ -1,8 +1,8 @@
 //! One communication step of the coupled units, in Gauss-Seidel order (see [`super`]): the
 //! outputs they exchange, how each input is fed, and the buffers of the FMI calls.
 
-use super::fmu::{Ty, VarInfo};
 use super::grid::Settings;
+use super::md::{Ty, Var};
 use super::plan::{Link, Plan};
 use super::unit::Unit;
 use crate::Error;
@@ -267,7 +267,7 @@ struct OutputReader {
 }
 
 impl OutputReader {
-    fn new(outputs: &[VarInfo]) -> Self {
+    fn new(outputs: &[Var]) -> Self {
         let mut r = OutputReader {
             types: Vec::with_capacity(outputs.len()),
             real_vr: Vec::new(),

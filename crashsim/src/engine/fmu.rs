@@ -4,6 +4,7 @@
 //! The `fmi` crate's importer unzips the FMU, parses its modelDescription and loads the binary
 //! (`fmi-sys` bindings).
 
+use super::md::{ModelDescription, Var};
 use crate::Error;
 use fmi::fmi2::binding as b;
 use fmi::fmi2::import::Fmi2Import;
@@ -11,42 +12,6 @@ use fmi::traits::FmiImport;
 use std::collections::HashMap;
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
-
-/// FMI 2.0 base type of a variable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Ty {
-    Real,
-    Integer,
-    Boolean,
-    String,
-    Enumeration,
-}
-
-impl Ty {
-    pub fn name(self) -> &'static str {
-        match self {
-            Ty::Real => "Real",
-            Ty::Integer => "Integer",
-            Ty::Boolean => "Boolean",
-            Ty::String => "String",
-            Ty::Enumeration => "Enumeration",
-        }
-    }
-}
-
-/// What the master needs to know of one variable.
-#[derive(Clone, Debug)]
-pub struct VarInfo {
-    pub name: String,
-    pub vr: u32,
-    /// `parameter`, `input`, `output`, ...
-    pub causality: String,
-    pub ty: Ty,
-    pub unit: Option<String>,
-    /// The `min` and `max` of a Real or Integer variable, if the modelDescription gives them.
-    pub min: Option<f64>,
-    pub max: Option<f64>,
-}
 
 /// A loaded FMU: its description and its binary.
 pub struct Fmu {
@@ -56,71 +21,12 @@ pub struct Fmu {
     pub can_interpolate_inputs: bool,
     /// `canGetAndSetFMUstate`, and the binary exports the three FMU-state calls.
     pub can_get_and_set_fmu_state: bool,
-    pub vars: Vec<VarInfo>,
+    pub vars: Vec<Var>,
     by_name: HashMap<String, usize>,
     pub(super) binding: b::Fmi2Binding,
     pub(super) resource_uri: CString,
     // Keeps the unzipped folder alive as long as the binary is loaded.
     _import: Fmi2Import,
-}
-
-fn causality_name(c: &fmi::fmi2::schema::Causality) -> String {
-    let s = format!("{c:?}");
-    let mut out = String::new();
-    for (i, ch) in s.chars().enumerate() {
-        if i == 0 {
-            out.extend(ch.to_lowercase());
-        } else {
-            out.push(ch);
-        }
-    }
-    out
-}
-
-/// The unit, `min` and `max` of a variable's type element.
-#[derive(Default)]
-struct TypeAttrs {
-    unit: Option<String>,
-    min: Option<f64>,
-    max: Option<f64>,
-}
-
-/// Units, ranges and `canInterpolateInputs` are read from the modelDescription directly: the
-/// `fmi` crate's schema does not expose a Real's `unit` attribute.
-fn read_units(xml: &str) -> Result<(HashMap<String, TypeAttrs>, bool), String> {
-    let doc = roxmltree::Document::parse(xml).map_err(|e| e.to_string())?;
-    let mut units = HashMap::new();
-    for sv in doc
-        .descendants()
-        .filter(|n| n.has_tag_name("ScalarVariable"))
-    {
-        let Some(name) = sv.attribute("name") else {
-            continue;
-        };
-        if let Some(t) = sv
-            .children()
-            .find(|c| c.has_tag_name("Real") || c.has_tag_name("Integer"))
-        {
-            let num = |a: &str| t.attribute(a).and_then(|x| x.trim().parse::<f64>().ok());
-            units.insert(
-                name.to_string(),
-                TypeAttrs {
-                    unit: t
-                        .has_tag_name("Real")
-                        .then(|| t.attribute("unit").map(str::to_string))
-                        .flatten(),
-                    min: num("min"),
-                    max: num("max"),
-                },
-            );
-        }
-    }
-    let interp = doc
-        .descendants()
-        .find(|n| n.has_tag_name("CoSimulation"))
-        .and_then(|n| n.attribute("canInterpolateInputs"))
-        .is_some_and(|v| v == "true");
-    Ok((units, interp))
 }
 
 impl Fmu {
@@ -139,25 +45,20 @@ impl Fmu {
         let xml_path = dir.path().join("modelDescription.xml");
         let xml = std::fs::read_to_string(&xml_path)
             .map_err(|e| Error::new(ctx(&format!("modelDescription.xml: {e}"))))?;
+        let md = ModelDescription::parse(&xml)
+            .map_err(|e| Error::new(ctx(&format!("modelDescription.xml: {e}"))))?;
         let import = Fmi2Import::new(dir, &xml)
             .map_err(|e| Error::new(ctx(&format!("cannot import ({e})"))))?;
-        let md = import.model_description();
-        let cs = md
-            .co_simulation
-            .as_ref()
-            .ok_or_else(|| Error::new(ctx("it does not support Co-Simulation")))?;
-        let (mut units, can_interpolate_inputs) = read_units(&xml)
-            .map_err(|e| Error::new(ctx(&format!("modelDescription.xml does not parse: {e}"))))?;
-        let vars = variables(md, &mut units);
+        let vars = md.vars;
         let by_name = vars
             .iter()
             .enumerate()
             .map(|(i, v)| (v.name.clone(), i))
             .collect();
-        let binding = import.binding(&cs.model_identifier).map_err(|e| {
+        let binding = import.binding(&md.model_identifier).map_err(|e| {
             Error::new(ctx(&format!(
                 "cannot load the binary for {} ({e})",
-                cs.model_identifier
+                md.model_identifier
             )))
         })?;
         for (name, ok) in [
@@ -173,7 +74,7 @@ impl Fmu {
                 ))));
             }
         }
-        let can_get_and_set_fmu_state = cs.can_get_and_set_fmu_state == Some(true)
+        let can_get_and_set_fmu_state = md.can_get_and_set_fmu_state
             && binding.fmi2GetFMUstate.is_ok()
             && binding.fmi2SetFMUstate.is_ok()
             && binding.fmi2FreeFMUstate.is_ok();
@@ -181,9 +82,9 @@ impl Fmu {
             CString::new(import.canonical_resource_path_string()).unwrap_or_default();
         Ok(Fmu {
             path: path.to_path_buf(),
-            model_identifier: cs.model_identifier.clone(),
-            guid: md.guid.clone(),
-            can_interpolate_inputs,
+            model_identifier: md.model_identifier,
+            guid: md.guid,
+            can_interpolate_inputs: md.can_interpolate_inputs,
             can_get_and_set_fmu_state,
             vars,
             by_name,
@@ -194,36 +95,7 @@ impl Fmu {
     }
 
     /// A variable by name.
-    pub fn var(&self, name: &str) -> Option<&VarInfo> {
+    pub fn var(&self, name: &str) -> Option<&Var> {
         self.by_name.get(name).map(|&i| &self.vars[i])
     }
-}
-
-/// The variables of a modelDescription, with the units and ranges [`read_units`] found.
-fn variables(
-    md: &fmi::fmi2::schema::Fmi2ModelDescription,
-    units: &mut HashMap<String, TypeAttrs>,
-) -> Vec<VarInfo> {
-    let mut vars = Vec::new();
-    for v in &md.model_variables.variables {
-        use fmi::fmi2::schema::ScalarVariableElement as E;
-        let ty = match v.elem {
-            E::Real(_) => Ty::Real,
-            E::Integer(_) => Ty::Integer,
-            E::Boolean(_) => Ty::Boolean,
-            E::String => Ty::String,
-            E::Enumeration => Ty::Enumeration,
-        };
-        let attrs = units.remove(&v.name).unwrap_or_default();
-        vars.push(VarInfo {
-            name: v.name.clone(),
-            vr: v.value_reference,
-            causality: causality_name(&v.causality),
-            ty,
-            unit: attrs.unit,
-            min: attrs.min,
-            max: attrs.max,
-        });
-    }
-    vars
 }

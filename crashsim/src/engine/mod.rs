@@ -30,14 +30,16 @@ mod fmu;
 mod grid;
 mod instance;
 pub mod logging;
+pub mod md;
 mod plan;
 pub mod ssd;
 mod system;
 mod unit;
 
-pub use fmu::{Fmu, Ty, VarInfo};
+pub use fmu::Fmu;
 pub use grid::{Refine, Settings};
 pub use instance::Instance;
+pub use md::{Ty, Var};
 pub use plan::{Link, Override, Overrides, Plan};
 pub use ssd::Value;
 pub use system::{SavedSystem, System};
@@ -159,7 +161,7 @@ fn set_up(
     Ok(made)
 }
 
-fn set_value(unit: &mut dyn Unit, v: &VarInfo, value: &Value) -> Result<(), Error> {
+fn set_value(unit: &mut dyn Unit, v: &Var, value: &Value) -> Result<(), Error> {
     match value {
         Value::Real(x) => unit.set_real(&[v.vr], &[*x]),
         Value::Integer(x) => unit.set_integer(&[v.vr], &[*x]),

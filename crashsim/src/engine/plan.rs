@@ -9,7 +9,8 @@
 
 use super::checks::{bind_parameters, check_connectors, check_parameter, link_connections};
 use super::checks::{load_fmus, recorded_outputs};
-use super::fmu::{Fmu, Ty, VarInfo};
+use super::fmu::Fmu;
+use super::md::{Ty, Var};
 use super::ssd::{System, Value};
 use crate::Error;
 use std::sync::Arc;
@@ -32,7 +33,7 @@ pub struct Plan {
     /// The loaded FMUs (shared with the plans [`Plan::restricted`] makes of this one).
     pub fmus: Vec<Arc<Fmu>>,
     /// Outputs recorded for each component (all its outputs, in modelDescription order).
-    pub outputs: Vec<Vec<VarInfo>>,
+    pub outputs: Vec<Vec<Var>>,
     /// The inputs of each component and where they come from, in connection order.
     pub links: Vec<Vec<Link>>,
     /// SSD parameter bindings per component.
@@ -68,7 +69,7 @@ impl Plan {
     pub fn new(system: &System) -> Result<Plan, Error> {
         let fmus = load_fmus(system)?;
         let names: Vec<String> = system.components.iter().map(|c| c.name.clone()).collect();
-        let outputs: Vec<Vec<VarInfo>> = fmus.iter().map(recorded_outputs).collect();
+        let outputs: Vec<Vec<Var>> = fmus.iter().map(recorded_outputs).collect();
         let mut problems = Vec::new();
         check_connectors(system, &fmus, &mut problems);
         let links = link_connections(system, &fmus, &outputs, &mut problems);
@@ -190,7 +191,7 @@ impl Plan {
     }
 
     /// The component index and the variable an override sets, checked like a binding.
-    pub fn target(&self, o: &Override) -> Result<(usize, &VarInfo), Error> {
+    pub fn target(&self, o: &Override) -> Result<(usize, &Var), Error> {
         let i = self.component(&o.component)?;
         let v = self.fmus[i].var(&o.variable).ok_or_else(|| {
             Error::new(format!(

@@ -1,0 +1,100 @@
+use super::*;
+
+/// A description in a layout unlike the generator's: one line, other attribute order, single
+/// quotes, entities, comments, white space, an annotation before a type element, and the
+/// DefaultExperiment before the variables; a String and an Enumeration variable.
+const ONE_LINE: &str = "<?xml version='1.0' encoding='UTF-8'?><!-- c --><fmiModelDescription \
+    fmiVersion='2.0' modelName='m &amp; n' guid='{a&quot;b}'><CoSimulation \
+    canInterpolateInputs='1' canGetAndSetFMUstate='true' modelIdentifier='m'/>\
+    <DefaultExperiment stepSize='1e-3' stopTime=' 2 '/><ModelVariables><!-- v -->\
+    <ScalarVariable valueReference='3' name='x&lt;1&gt;' causality='input'>\n\n  \
+    <Real max='5' start='0.5' unit='m' min='-5'/></ScalarVariable><ScalarVariable name='on' \
+    valueReference='0' variability='fixed' causality='parameter'><Boolean start='true'/>\
+    </ScalarVariable><ScalarVariable name='k' valueReference='1'><Integer/></ScalarVariable>\
+    <ScalarVariable name='label' valueReference='2'><String start='x'/></ScalarVariable>\
+    <ScalarVariable name='mode' valueReference='4'><Annotations/><Enumeration \
+    declaredType='Mode' start='2' min='1' max='3'/></ScalarVariable></ModelVariables>\
+    </fmiModelDescription>";
+
+#[test]
+fn any_layout_parses_to_the_same_facts() {
+    let md = ModelDescription::parse(ONE_LINE).unwrap();
+    assert_eq!(
+        (md.guid.as_str(), md.model_identifier.as_str()),
+        ("{a\"b}", "m")
+    );
+    assert!(md.can_interpolate_inputs && md.can_get_and_set_fmu_state);
+    assert!(!md.can_serialize_fmu_state);
+    let de = md.default_experiment.unwrap();
+    assert_eq!(
+        (de.start_time, de.stop_time, de.step_size, de.tolerance),
+        (None, Some(2.0), Some(1e-3), None)
+    );
+    let x = &md.vars[0];
+    assert_eq!((x.name.as_str(), x.vr, x.ty), ("x<1>", 3, Ty::Real));
+    assert_eq!((x.start, x.min, x.max), (Some(0.5), Some(-5.0), Some(5.0)));
+    assert_eq!(x.unit.as_deref(), Some("m"));
+    assert!(x.is_input() && x.variability == "continuous");
+    let on = &md.vars[1];
+    assert_eq!((on.ty, on.start), (Ty::Boolean, Some(1.0)));
+    assert!(on.is_parameter() && on.variability == "fixed");
+    let k = &md.vars[2];
+    assert_eq!(
+        (k.ty, k.start, k.causality.as_str()),
+        (Ty::Integer, None, "local")
+    );
+    assert_eq!((md.vars[3].ty, md.vars[3].start), (Ty::String, None));
+    let mode = &md.vars[4];
+    assert_eq!(
+        (mode.ty, mode.start, mode.min, mode.max),
+        (Ty::Enumeration, Some(2.0), Some(1.0), Some(3.0))
+    );
+    let flat = ModelDescription::parse(&ONE_LINE.replace("\n", " ")).unwrap();
+    assert_eq!(flat, md);
+}
+
+#[test]
+fn what_the_standard_makes_optional_may_be_absent() {
+    let bare = "<fmiModelDescription guid='g'><CoSimulation modelIdentifier='m'/>\
+        <ModelVariables/></fmiModelDescription>";
+    let md = ModelDescription::parse(bare).unwrap();
+    assert_eq!(md.default_experiment, None);
+    assert!(!md.can_interpolate_inputs && !md.can_get_and_set_fmu_state);
+    assert!(md.vars.is_empty());
+}
+
+#[test]
+fn malformed_descriptions_are_refused_naming_what_is_wrong() {
+    // (ONE_LINE with `from` replaced by `to`, or the whole text where `from` is empty.)
+    let cases = [
+        ("", "<fmiModelDescription guid='g'>", "not well-formed XML"),
+        ("", "<fmu/>", "the root element is <fmu>, not <fmiModelDescription>"),
+        ("guid='{a&quot;b}'", "", "<fmiModelDescription> has no attribute guid"),
+        ("CoSimulation", "ModelExchange", "<fmiModelDescription> has no <CoSimulation> element"),
+        ("modelIdentifier='m'", "", "<CoSimulation> has no attribute modelIdentifier"),
+        ("' 2 '", "'soon'", "<DefaultExperiment stopTime=\"soon\">: not a number"),
+        ("canInterpolateInputs='1'", "canInterpolateInputs='yes'",
+            "<CoSimulation canInterpolateInputs=\"yes\">: not a boolean (allowed: true, false, 1, 0)"),
+        ("valueReference='3'", "valueReference='-3'",
+            "ScalarVariable \"x<1>\": valueReference = \"-3\" is not an unsigned 32-bit integer (0..=4294967295)"),
+        ("valueReference='3'", "", "ScalarVariable \"x<1>\": <ScalarVariable> has no attribute valueReference"),
+        ("<Integer/>", "<Bytes/>",
+            "ScalarVariable \"k\": type <Bytes> is not an FMI 2.0 type (allowed: <Real>, <Integer>, <Boolean>, <String>, <Enumeration>)"),
+        ("<Integer/>", "", "ScalarVariable \"k\": no type element"),
+        ("start='0.5'", "start='half'", "ScalarVariable \"x<1>\": <Real start=\"half\">: not a number"),
+        ("min='-5'", "min='low'", "ScalarVariable \"x<1>\": <Real min=\"low\">: not a number"),
+        ("start='true'", "start='yes'", "ScalarVariable \"on\": <Boolean start=\"yes\">: not a boolean"),
+        ("<ModelVariables>", "<DefaultExperiment stopTime='1' stepSize='1'/><ModelVariables>",
+            "<fmiModelDescription> has more than one <DefaultExperiment> element"),
+    ];
+    for (from, to, want) in cases {
+        let xml = if from.is_empty() {
+            to.to_string()
+        } else {
+            ONE_LINE.replacen(from, to, 1)
+        };
+        assert_ne!(xml, ONE_LINE, "{from:?} is not in the sample");
+        let e = ModelDescription::parse(&xml).expect_err(want);
+        assert!(e.contains(want), "{e:?} does not contain {want:?}");
+    }
+}
