@@ -1,6 +1,6 @@
 //! `crashsim`: the co-simulation master of the crash FMUs.
 //!
-//! It loads FMUs only through the FMI 2.0 API (the `fmi` crate's importer), reads the wiring from
+//! It loads FMUs only through the FMI 2.0 API (rust-fmi's `fmi-sys` bindings), reads the wiring from
 //! an SSP 1.0 System Structure Description, checks every connection, steps the FMUs with a fixed
 //! communication step in a documented Gauss-Seidel order and streams the results to CSV.
 //!

@@ -1,14 +1,13 @@
 //! Loading FMUs: the modelDescription's variables and the binary; the calls on an instance are
 //! in [`super::instance`].
 //!
-//! The `fmi` crate's importer unzips the FMU, parses its modelDescription and loads the binary
-//! (`fmi-sys` bindings).
+//! The FMU is extracted within bounds ([`super::ssd::extract_archive`]), its modelDescription
+//! read by [`super::md`], and its binary for this platform loaded with rust-fmi's bindings
+//! (`fmi-sys`).
 
 use super::md::{ModelDescription, Var};
 use crate::Error;
-use fmi::fmi2::binding as b;
-use fmi::fmi2::import::Fmi2Import;
-use fmi::traits::FmiImport;
+use fmi_sys::fmi2 as b;
 use std::collections::HashMap;
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
@@ -25,8 +24,47 @@ pub struct Fmu {
     by_name: HashMap<String, usize>,
     pub(super) binding: b::Fmi2Binding,
     pub(super) resource_uri: CString,
-    // Keeps the unzipped folder alive as long as the binary is loaded.
-    _import: Fmi2Import,
+    // Keeps the unzipped folder alive as long as the binary is loaded (declared after the
+    // binding, so dropped after it).
+    _dir: tempfile::TempDir,
+}
+
+/// The FMI 2.0 platform folder of the binaries this build of the master can load (section 2.4
+/// of the standard), and the binary's file suffix.
+fn platform() -> Result<(&'static str, &'static str), String> {
+    use std::env::consts::{ARCH, DLL_SUFFIX, OS};
+    let folder = match (OS, ARCH) {
+        ("linux", "x86_64") => "linux64",
+        ("linux", "x86") => "linux32",
+        ("windows", "x86_64") => "win64",
+        ("windows", "x86") => "win32",
+        ("macos", "x86_64") => "darwin64",
+        _ => {
+            return Err(format!(
+                "FMI 2.0 names no binaries folder for {OS} on {ARCH}"
+            ))
+        }
+    };
+    Ok((folder, DLL_SUFFIX))
+}
+
+/// A `file:` URI of an absolute path (RFC 8089), with every byte but RFC 3986's unreserved
+/// characters, `/` and `:` percent-encoded, as FMI 2.0 asks for `fmuResourceLocation`.
+pub(super) fn file_uri(path: &Path) -> String {
+    let text = path.to_string_lossy().replace('\\', "/");
+    let mut out = String::from(if text.starts_with('/') {
+        "file://"
+    } else {
+        "file:///"
+    });
+    for b in text.bytes() {
+        if b.is_ascii_alphanumeric() || b"-._~/:".contains(&b) {
+            out.push(b as char);
+        } else {
+            out.push_str(&format!("%{b:02X}"));
+        }
+    }
+    out
 }
 
 impl Fmu {
@@ -47,15 +85,27 @@ impl Fmu {
             .map_err(|e| Error::new(ctx(&format!("modelDescription.xml: {e}"))))?;
         let md = ModelDescription::parse(&xml)
             .map_err(|e| Error::new(ctx(&format!("modelDescription.xml: {e}"))))?;
-        let import = Fmi2Import::new(dir, &xml)
-            .map_err(|e| Error::new(ctx(&format!("cannot import ({e})"))))?;
         let vars = md.vars;
         let by_name = vars
             .iter()
             .enumerate()
             .map(|(i, v)| (v.name.clone(), i))
             .collect();
-        let binding = import.binding(&md.model_identifier).map_err(|e| {
+        let (folder, suffix) = platform().map_err(|e| Error::new(ctx(&e)))?;
+        let lib = dir
+            .path()
+            .join("binaries")
+            .join(folder)
+            .join(format!("{}{suffix}", md.model_identifier));
+        if !lib.is_file() {
+            return Err(Error::new(ctx(&format!(
+                "it holds no binary for this platform (binaries/{folder}/{}{suffix})",
+                md.model_identifier
+            ))));
+        }
+        // SAFETY: loading a shared library runs its initializers; the FMU is the user's choice
+        // of code to run, as with any FMI master.
+        let binding = unsafe { b::Fmi2Binding::new(&lib) }.map_err(|e| {
             Error::new(ctx(&format!(
                 "cannot load the binary for {} ({e})",
                 md.model_identifier
@@ -78,8 +128,9 @@ impl Fmu {
             && binding.fmi2GetFMUstate.is_ok()
             && binding.fmi2SetFMUstate.is_ok()
             && binding.fmi2FreeFMUstate.is_ok();
-        let resource_uri =
-            CString::new(import.canonical_resource_path_string()).unwrap_or_default();
+        let resources = std::path::absolute(dir.path().join("resources"))
+            .map_err(|e| Error::new(ctx(&format!("no absolute path of its resources ({e})"))))?;
+        let resource_uri = CString::new(file_uri(&resources)).unwrap_or_default();
         Ok(Fmu {
             path: path.to_path_buf(),
             model_identifier: md.model_identifier,
@@ -90,12 +141,33 @@ impl Fmu {
             by_name,
             binding,
             resource_uri,
-            _import: import,
+            _dir: dir,
         })
     }
 
     /// A variable by name.
     pub fn var(&self, name: &str) -> Option<&Var> {
         self.by_name.get(name).map(|&i| &self.vars[i])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::file_uri;
+    use std::path::Path;
+
+    #[test]
+    fn resource_uris_encode_what_a_path_segment_may_not_hold() {
+        let cases = [
+            (
+                "/tmp/crashsim-fmuAb1/resources",
+                "file:///tmp/crashsim-fmuAb1/resources",
+            ),
+            ("/a b/#%?/é", "file:///a%20b/%23%25%3F/%C3%A9"),
+            ("C:\\Users\\x y\\res", "file:///C:/Users/x%20y/res"),
+        ];
+        for (path, want) in cases {
+            assert_eq!(file_uri(Path::new(path)), want, "{path}");
+        }
     }
 }

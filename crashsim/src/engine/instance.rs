@@ -1,12 +1,12 @@
 //! Calling an FMU instance through the FMI 2.0 API.
 //!
-//! The `fmi` crate's own Co-Simulation instance hides the component and offers neither
-//! `fmi2SetRealInputDerivatives` nor the FMU-state calls, so this module calls the loaded binding
-//! directly: it is the one place where the master touches raw FMI calls.
+//! This module calls the loaded binding (rust-fmi's `fmi-sys`) directly, with every call the
+//! master needs (`fmi2SetRealInputDerivatives`, the FMU-state calls among them): it is the one
+//! place where the master touches raw FMI calls.
 
 use super::fmu::Fmu;
 use crate::Error;
-use fmi::fmi2::binding as b;
+use fmi_sys::fmi2 as b;
 use std::ffi::CString;
 use std::sync::Arc;
 
@@ -38,7 +38,7 @@ fn status_name(s: b::fmi2Status) -> &'static str {
 }
 
 impl Instance {
-    /// `fmi2Instantiate` with the `fmi` crate's logger (messages go to the `log` facade).
+    /// `fmi2Instantiate` with fmi-sys's logger (messages go to the `log` facade).
     pub fn new(fmu: Arc<Fmu>, name: &str, logging_on: bool) -> Result<Self, Error> {
         let callbacks = Box::new(b::fmi2CallbackFunctions {
             logger: Some(b::logger::callback_logger_handler),

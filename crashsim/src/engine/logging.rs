@@ -1,4 +1,4 @@
-//! The FMUs' log messages: the `fmi` crate's logger callback forwards them to the `log` facade,
+//! The FMUs' log messages: fmi-sys's logger callback forwards them to the `log` facade,
 //! and this one logger takes them. It remembers the last error of each thread, so that a failed
 //! call can say why, and passes each message on: to stderr (warnings and errors; the master,
 //! [`init`]) or to a function ([`init_forwarding`]: an FMU that holds a system, `crash.fmu`,

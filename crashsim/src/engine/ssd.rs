@@ -205,8 +205,7 @@ fn extract_bounded<R: std::io::Read + std::io::Seek>(
 }
 
 /// Extracts the zip archive `path` (an FMU) into `dir` within `limits`, as an SSP is
-/// extracted: the `fmi` crate's own importer extracts without a bound, so the master extracts
-/// FMUs itself and hands the folder to the importer.
+/// extracted; [`super::Fmu::load`] then reads the folder.
 pub fn extract_archive(path: &Path, dir: &Path, limits: &Limits) -> Result<(), String> {
     let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("not a zip archive ({e})"))?;

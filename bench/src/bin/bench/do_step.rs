@@ -304,8 +304,8 @@ fn write_do_step(md: &mut String, rows: &[StepRow]) {
         "## 2. One `fmi2DoStep` through the C ABI vs the in-process loop for the same span\n\n",
     );
     md.push_str(
-        "C ABI: the packaged `dist/<id>.fmu` loaded by `crashsim::engine::Fmu::load` (the `fmi` crate's \
-         importer, dlopen), `crashsim::engine::Instance::do_step`. In-process: the same work without \
+        "C ABI: the packaged `dist/<id>.fmu` loaded by `crashsim::engine::Fmu::load` (dlopen of \
+         the binary), `crashsim::engine::Instance::do_step`. In-process: the same work without \
          the layer — `Model::step` + `Model::outputs` on `Abs` / `VehicleFmu`, \
          `Occupant::advance` + `Occupant::outputs` (what `OccupantFmu` calls). The two are \
          measured as interleaved pairs; the ratio is the median of the per-pair ratios.\n\n",
