@@ -40,7 +40,7 @@ done
 
 # The shipped binaries (the FMUs' libraries, the crashsim in the wheel) link against GLIBC 2.17
 # (RHEL/CentOS 7 and later, manylinux2014) through cargo-zigbuild and zig, both from PyPI
-# (tools/build-requirements.txt, in the venv). Their output is in target/.../$ZIG_TRIPLE/release/.
+# (tools/run-requirements.txt, in the venv). Their output is in target/.../$ZIG_TRIPLE/release/.
 ZIG_TRIPLE=x86_64-unknown-linux-gnu
 ZIG_TARGET=$ZIG_TRIPLE.2.17
 export PATH="$VENV/bin:$PATH"   # cargo-zigbuild, zig (python -m ziglang), maturin
@@ -57,8 +57,8 @@ fmu_cargo() {
         --features "$(IFS=,; echo "${feats[*]}")" "$@"
 }
 
-install_prerequisites() {
-    # Debian packages: libclang for bindgen (the `fmi` crate used by the master), a C toolchain.
+install_system_packages() {
+    # Debian packages: libclang for bindgen (fmi-sys, the master's FMI bindings), a C toolchain.
     local missing=()
     for pkg in libclang-dev clang pkg-config; do
         dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
@@ -71,16 +71,34 @@ install_prerequisites() {
         DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
     fi
     command -v cargo >/dev/null || { echo "cargo not found: install Rust (rustup) first" >&2; exit 1; }
-    # Python venv with fmpy and pytest, pinned in tests/requirements.txt.
+}
+
+# pip_install NAME IMPORTS FILE...: installs the requirement files into the venv, unless the same
+# files were installed last time (a stamp $VENV/.NAME.installed) and IMPORTS import.
+pip_install() {
+    local stamp="$VENV/.$1.installed" imports=$2; shift 2
+    if ! "$PY" -c "import $imports" >/dev/null 2>&1 || ! cat "$@" | cmp -s - "$stamp"; then
+        log "installing Python packages ($*)"
+        local args=()
+        for f in "$@"; do args+=(-r "$f"); done
+        "$PY" -m pip install -q --disable-pip-version-check "${args[@]}"
+        cat "$@" > "$stamp"
+    fi
+}
+
+install_python_packages() {
     if [[ ! -x "$PY" ]]; then
         log "creating Python venv in $VENV"
         python3 -m venv "$VENV"
     fi
-    if ! "$PY" -c "import fmpy, pytest, numpy" >/dev/null 2>&1 \
-        || ! cmp -s tests/requirements.txt "$VENV/.requirements.installed"; then
-        log "installing Python packages (tests/requirements.txt)"
-        "$PY" -m pip install -q --disable-pip-version-check -r tests/requirements.txt
-        cp tests/requirements.txt "$VENV/.requirements.installed"
+    # What the study needs (fmpy validate, the figures, cargo-zigbuild and zig for GLIBC 2.17
+    # linking): tools/run-requirements.txt; the tests and the wheel add tests/requirements.txt
+    # (pytest, Dask, pyarrow) and tools/build-requirements.txt (maturin).
+    if [[ $MODE == run ]]; then
+        pip_install run-requirements "fmpy, numpy, matplotlib" tools/run-requirements.txt
+    else
+        pip_install requirements "fmpy, numpy, matplotlib, pytest, dask" \
+            tools/run-requirements.txt tests/requirements.txt tools/build-requirements.txt
     fi
     # pyisomme for tests/test_criteria.py, in a venv of its own: it pins numpy ~= 1.26 and
     # matplotlib ~= 3.7, which the venv above cannot hold (tests/requirements-pyisomme.txt).
@@ -92,21 +110,39 @@ install_prerequisites() {
             -r tests/requirements-pyisomme.txt
         cp tests/requirements-pyisomme.txt "$PYISOMME_VENV/.requirements.installed"
     fi
-    # The build tools from PyPI, prebuilt wheels (about 20 s): cargo-zigbuild and ziglang (GLIBC
-    # 2.17 linking), maturin (the wheel). Pinned in tools/build-requirements.txt.
-    if ! cmp -s tools/build-requirements.txt "$VENV/.build-requirements.installed" \
-        || [[ ! -x $VENV/bin/cargo-zigbuild || ! -x $VENV/bin/maturin ]]; then
-        log "installing the build tools (tools/build-requirements.txt)"
-        "$PY" -m pip install -q --disable-pip-version-check -r tools/build-requirements.txt
-        cp tools/build-requirements.txt "$VENV/.build-requirements.installed"
+}
+
+# The master (target/release/crashsim) builds in the background from the start, while the Python
+# packages install and the FMUs build (a target folder of its own, so the two cargo runs do not
+# wait for each other); its output goes to target/master-build.log.
+MASTER_PID=""
+start_master_build() {
+    log "building the master (release) in the background: target/master-build.log"
+    mkdir -p target
+    cargo build --release --locked -p crashsim >target/master-build.log 2>&1 &
+    MASTER_PID=$!
+    trap '[[ -n $MASTER_PID ]] && kill "$MASTER_PID" 2>/dev/null || true' EXIT
+}
+
+wait_master_build() {
+    if ! wait "$MASTER_PID"; then
+        MASTER_PID=""
+        cat target/master-build.log >&2
+        echo "building the master failed (target/master-build.log)" >&2
+        exit 1
     fi
+    MASTER_PID=""
+    log "the master is built: $(tail -n 1 target/master-build.log | sed 's/^ *//')"
 }
 
 build() {
+    # Each FMU's artefacts example (its documentation/, stage_fmu) builds in the same cargo run
+    # as the libraries, on their compiled dependencies.
     log "building FMUs (release, exported fmi2* symbols, GLIBC 2.17, in target/fmu/$ZIG_TRIPLE)"
-    fmu_cargo build
-    log "building the master (release)"
-    cargo build --release --locked -p crashsim
+    local examples=()
+    for id in "${FMUS[@]}"; do examples+=(--example "$id-artefacts"); done
+    fmu_cargo build "${examples[@]}"
+    wait_master_build
     # The staleness check of the generated files is for a changed tree (build, test); the study
     # runs the committed ones.
     [[ $MODE == run ]] && return
@@ -140,7 +176,7 @@ stage_fmu() {
     cp "fmu-$id/modelDescription.xml" "$stage/modelDescription.xml"
     cp "target/fmu/$ZIG_TRIPLE/release/lib$id.so" "$stage/binaries/linux64/$id.so"
     cp "fmu-$id/variables.md" "$stage/documentation/variables.md"
-    cargo run --release --locked -q -p "fmu-$id" --example "$id-artefacts" -- \
+    "target/fmu/$ZIG_TRIPLE/release/examples/$id-artefacts" \
         --documentation "$stage/documentation" >/dev/null
     cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
 }
@@ -181,14 +217,14 @@ PYEOF
 package_system() {
     local id=$1
     log "dist/$id.fmu: the whole system as one FMU (fmu-$id, GLIBC 2.17)"
-    # Its library links crashsim and so the `fmi` crate, whose fmi-sys runs bindgen for the
+    # Its library links crashsim and so fmi-sys, which runs bindgen for the
     # target: bindgen's libclang is given the host's C headers (the declarations are the same
     # for the GLIBC 2.17 target); without them it may not find stddef.h under cargo-zigbuild.
     local resource
     resource=$(clang -print-resource-dir)
     env "BINDGEN_EXTRA_CLANG_ARGS_$ZIG_TRIPLE=-I$resource/include -I/usr/include/x86_64-linux-gnu -I/usr/include" \
         CARGO_TARGET_DIR="$ROOT/target/fmu" cargo zigbuild --release --locked --target "$ZIG_TARGET" \
-        -p "fmu-$id" --features "fmu-$id/export"
+        -p "fmu-$id" --features "fmu-$id/export" --example "$id-artefacts"
     local stage="target/fmu-stage/$id"
     stage_fmu "$id"
     mkdir -p "$stage/resources"
@@ -315,7 +351,9 @@ run_tests() {
     "$PY" -m pytest -q tests
 }
 
-install_prerequisites
+install_system_packages
+start_master_build
+install_python_packages
 build
 package
 package_ssp
