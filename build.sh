@@ -141,7 +141,7 @@ build() {
     log "building FMUs (release, exported fmi2* symbols, GLIBC 2.17, in target/fmu/$ZIG_TRIPLE)"
     local examples=()
     for id in "${FMUS[@]}"; do examples+=(--example "$id-artefacts"); done
-    fmu_cargo build "${examples[@]}"
+    fmu_cargo build --lib "${examples[@]}"
     wait_master_build
     # The staleness check of the generated files is for a changed tree (build, test); the study
     # runs the committed ones.
@@ -224,7 +224,7 @@ package_system() {
     resource=$(clang -print-resource-dir)
     env "BINDGEN_EXTRA_CLANG_ARGS_$ZIG_TRIPLE=-I$resource/include -I/usr/include/x86_64-linux-gnu -I/usr/include" \
         CARGO_TARGET_DIR="$ROOT/target/fmu" cargo zigbuild --release --locked --target "$ZIG_TARGET" \
-        -p "fmu-$id" --features "fmu-$id/export" --example "$id-artefacts"
+        -p "fmu-$id" --features "fmu-$id/export" --lib --example "$id-artefacts"
     local stage="target/fmu-stage/$id"
     stage_fmu "$id"
     mkdir -p "$stage/resources"
