@@ -198,20 +198,9 @@ pub struct Summary {
 pub fn run(opts: &Options) -> Result<Summary, Error> {
     let spec = Spec::read(opts.spec)?;
     let (dir, salvaged) = ResultDir::begin_keeping(opts.out, JOURNAL)?;
-    // The journal of this run starts with the journals it takes up, so that a run that stops
-    // (whatever the reason, a refused spec too) passes them on.
     let journal_path = dir.staging().join(JOURNAL);
     let jerr = |e: std::io::Error| Error::new(format!("{}: {e}", journal_path.display()));
-    let mut journal = std::fs::File::create(&journal_path)
-        .map(std::io::BufWriter::new)
-        .map_err(jerr)?;
-    for b in &salvaged {
-        journal.write_all(b).map_err(jerr)?;
-        if !b.ends_with(b"\n") && !b.is_empty() {
-            journal.write_all(b"\n").map_err(jerr)?;
-        }
-    }
-    journal.flush().map_err(jerr)?;
+    let mut journal = open_journal(&journal_path, &salvaged).map_err(jerr)?;
     let staged = Staged {
         dir: Some(dir),
         journal: journal_path.clone(),
@@ -226,13 +215,8 @@ pub fn run(opts: &Options) -> Result<Summary, Error> {
     drop(plan);
     let mut rows = finished_rows(opts, &salvaged, &runs)?;
     let taken = rows.iter().flatten().count();
-    let todo: Vec<&Run> = runs
-        .iter()
-        .zip(&rows)
-        .filter(|(_, r)| r.is_none())
-        .map(|(r, _)| r)
-        .collect();
-    let made = todo.len();
+    let jobs = jobs_left(&runs, &rows);
+    let made = jobs.len();
     let progress = bar(opts.progress && made > 0, made);
     let pool = Pool {
         ssp: opts.ssp,
@@ -241,37 +225,12 @@ pub fn run(opts: &Options) -> Result<Summary, Error> {
         work: &dir.work(),
         names: &names,
     };
-    let jobs = todo
-        .iter()
-        .map(|r| Job {
-            index: r.index,
-            line: job(r),
-        })
-        .collect();
     let outcome = pool.run(jobs, &|| signals.caught(), &mut |i, answer, _| {
-        let row = match answer {
-            Answer::Reply(line) => match Row::parse(&line) {
-                Some((_, row)) if row.key == runs[i].key => row,
-                _ => Row::failed(
-                    &runs[i].key,
-                    "the run's worker process gave a bad row".into(),
-                ),
-            },
-            Answer::Died(d) => Row::failed(&runs[i].key, died(d.status)),
-        };
+        let row = row_of(answer, &runs[i].key);
         writeln!(journal, "{}", row.line(i))
             .and_then(|_| journal.flush())
             .map_err(jerr)?;
-        if row.status != "ok" {
-            let line = format!("run {i}: {}", row.status);
-            match &progress {
-                Some(b) => b.println(line),
-                None => eprintln!("crashsim: {line}"),
-            }
-        }
-        if let Some(b) = &progress {
-            b.inc(1);
-        }
+        report(progress.as_ref(), i, &row);
         rows[i] = Some(row);
         Ok(())
     });
@@ -280,27 +239,12 @@ pub fn run(opts: &Options) -> Result<Summary, Error> {
     }
     drop(journal);
     let finished = rows.iter().flatten().count();
-    match outcome {
-        Err(Stop::Signal(sig)) => {
-            drop(staged);
-            eprintln!(
-                "crashsim: stopped by signal {sig}; {} is as it was; the {finished} finished rows are kept for the next sweep into it",
-                opts.out.display()
-            );
-            std::process::exit(128 + sig)
-        }
-        Err(Stop::Error(e)) => {
-            return Err(Error::new(format!(
-                "{e} ({} is as it was; the {finished} finished rows are kept for the next sweep into it)",
-                opts.out.display()
-            )));
-        }
-        Ok(()) => {}
-    }
+    let staged = stop_on(outcome, staged, opts.out, finished)?;
     let rows: Vec<Row> = rows
         .into_iter()
         .map(|r| r.expect("every run has its row"))
         .collect();
+    let dir = staged.dir.as_ref().expect("not yet committed");
     write_result(&dir.result(), &spec, &runs, &rows)?;
     if let Some(sig) = signals.caught() {
         drop(staged);
@@ -314,6 +258,85 @@ pub fn run(opts: &Options) -> Result<Summary, Error> {
         taken,
         failed: rows.iter().filter(|r| r.status != "ok").count(),
     })
+}
+
+/// Creates the sweep's journal, starting it with the journals it takes up, so that a run that
+/// stops (whatever the reason, a refused spec too) passes them on.
+fn open_journal(
+    path: &Path,
+    salvaged: &[Vec<u8>],
+) -> std::io::Result<std::io::BufWriter<std::fs::File>> {
+    let mut journal = std::io::BufWriter::new(std::fs::File::create(path)?);
+    for b in salvaged {
+        journal.write_all(b)?;
+        if !b.ends_with(b"\n") && !b.is_empty() {
+            journal.write_all(b"\n")?;
+        }
+    }
+    journal.flush()?;
+    Ok(journal)
+}
+
+/// The jobs of the runs that have no row yet.
+fn jobs_left(runs: &[Run], rows: &[Option<Row>]) -> Vec<Job> {
+    runs.iter()
+        .zip(rows)
+        .filter(|(_, r)| r.is_none())
+        .map(|(r, _)| Job {
+            index: r.index,
+            line: job(r),
+        })
+        .collect()
+}
+
+/// Counts run `i` on the progress bar and names its error, if it failed.
+fn report(progress: Option<&indicatif::ProgressBar>, i: usize, row: &Row) {
+    if row.status != "ok" {
+        let line = format!("run {i}: {}", row.status);
+        match progress {
+            Some(b) => b.println(line),
+            None => eprintln!("crashsim: {line}"),
+        }
+    }
+    if let Some(b) = progress {
+        b.inc(1);
+    }
+}
+
+/// The row a worker's answer gives for the run `key`.
+fn row_of(answer: Answer, key: &str) -> Row {
+    match answer {
+        Answer::Reply(line) => match Row::parse(&line) {
+            Some((_, row)) if row.key == key => row,
+            _ => Row::failed(key, "the run's worker process gave a bad row".into()),
+        },
+        Answer::Died(d) => Row::failed(key, died(d.status)),
+    }
+}
+
+/// Ends the sweep where the pool stopped it: on a signal the process exits with 128 + the
+/// signal, on an error the error names what is kept; `out` is as it was in both.
+fn stop_on(
+    outcome: Result<(), Stop>,
+    staged: Staged,
+    out: &Path,
+    finished: usize,
+) -> Result<Staged, Error> {
+    match outcome {
+        Ok(()) => Ok(staged),
+        Err(Stop::Signal(sig)) => {
+            drop(staged);
+            eprintln!(
+                "crashsim: stopped by signal {sig}; {} is as it was; the {finished} finished rows are kept for the next sweep into it",
+                out.display()
+            );
+            std::process::exit(128 + sig)
+        }
+        Err(Stop::Error(e)) => Err(Error::new(format!(
+            "{e} ({} is as it was; the {finished} finished rows are kept for the next sweep into it)",
+            out.display()
+        ))),
+    }
 }
 
 /// The error of a run whose worker died, as the Dask master names it too
