@@ -37,6 +37,12 @@ ZIG_TRIPLE=x86_64-unknown-linux-gnu
 ZIG_TARGET=$ZIG_TRIPLE.2.17
 export PATH="$VENV/bin:$PATH"   # cargo-zigbuild, zig (python -m ziglang), maturin
 
+# Windows: every FMU also holds binaries/win64/<id>.dll, built for x86_64-pc-windows-gnu in a
+# Debian trixie chroot (tools/windows/: setup.sh makes it, build.sh builds in it; output in
+# target/win/$WIN_TRIPLE/release/).
+. tools/windows/env.sh
+declare -A WIN_DLLS=()   # modelIdentifier -> the DLL stage_fmu packages as binaries/win64/<id>.dll
+
 # cargo on the FMU crates with their `export` feature, in a target folder of their own (so that
 # the workspace build, where the feature is off, never overwrites the packaged libraries).
 # `fmu_cargo build` links for GLIBC 2.17 (cargo zigbuild): target/fmu/$ZIG_TRIPLE/release/lib<id>.so.
@@ -63,6 +69,8 @@ install_prerequisites() {
         DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
     fi
     command -v cargo >/dev/null || { echo "cargo not found: install Rust (rustup) first" >&2; exit 1; }
+    # The Windows toolchain: a Debian trixie chroot, the vendored crates (tools/windows/setup.sh).
+    tools/windows/setup.sh
     # Python venv with fmpy and pytest, pinned in tests/requirements.txt.
     if [[ ! -x "$PY" ]]; then
         log "creating Python venv in $VENV"
@@ -93,9 +101,26 @@ install_prerequisites() {
     fi
 }
 
+# win_build PKG ID: the library ID of crate PKG with its `export` feature for Windows, in
+# $WIN_OUT/ID.dll (registered for stage_fmu in WIN_DLLS).
+win_build() {
+    local pkg=$1 id=$2
+    tools/windows/build.sh "$pkg"
+    WIN_DLLS[$id]="$WIN_OUT/$id.dll"
+}
+
+build_windows() {
+    log "building FMUs for Windows (release, exported fmi2* symbols, in $WIN_OUT)"
+    local pkgs=()
+    for id in "${FMUS[@]}"; do pkgs+=("fmu-$id"); done
+    tools/windows/build.sh "${pkgs[@]}"
+    for id in "${FMUS[@]}"; do WIN_DLLS[$id]="$WIN_OUT/$id.dll"; done
+}
+
 build() {
     log "building FMUs (release, exported fmi2* symbols, GLIBC 2.17, in target/fmu/$ZIG_TRIPLE)"
     fmu_cargo build
+    build_windows
     log "building the master (release)"
     cargo build --release --locked -p crashsim
     log "checking the generated files (modelDescription.xml, variables.md of each FMU, README, SSP)"
@@ -119,18 +144,28 @@ PYEOF
 }
 
 # stage_fmu ID: target/fmu-stage/ID with what every FMU of crate fmu-ID holds: its
-# modelDescription.xml, binaries/linux64/ID.so (GLIBC 2.17), documentation/ (variables.md,
-# index.html from the variable table and the READMEs per FMI 2.0 section 2.3, LICENSE.txt).
+# modelDescription.xml, binaries/linux64/ID.so (GLIBC 2.17), binaries/win64/ID.dll (where
+# built: WIN_DLLS), documentation/ (variables.md, index.html from the variable table and the
+# READMEs per FMI 2.0 section 2.3, with the platforms of binaries/, LICENSE.txt).
 stage_fmu() {
     local id=$1 stage="target/fmu-stage/$1"
     rm -rf "$stage"
     mkdir -p "$stage/binaries/linux64" "$stage/documentation"
     cp "fmu-$id/modelDescription.xml" "$stage/modelDescription.xml"
     cp "target/fmu/$ZIG_TRIPLE/release/lib$id.so" "$stage/binaries/linux64/$id.so"
+    stage_win64 "$stage" "$id"
     cp "fmu-$id/variables.md" "$stage/documentation/variables.md"
     cargo run --release --locked -q -p "fmu-$id" --example "$id-artefacts" -- \
         --documentation "$stage/documentation" >/dev/null
     cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
+}
+
+# stage_win64 STAGE ID: STAGE/binaries/win64/ID.dll, if a Windows DLL of ID was built.
+stage_win64() {
+    local stage=$1 id=$2
+    [[ -n ${WIN_DLLS[$id]:-} ]] || return 0
+    mkdir -p "$stage/binaries/win64"
+    cp "${WIN_DLLS[$id]}" "$stage/binaries/win64/$id.dll"
 }
 
 package() {
@@ -210,11 +245,13 @@ package_fixture() {
     local stage="target/fmu-stage/fixtures/$id"
     CARGO_TARGET_DIR="$ROOT/target/fmu" cargo zigbuild --release --locked --target "$ZIG_TARGET" \
         -p "$pkg" --features "$pkg/export"
+    win_build "$pkg" "$id"
     rm -rf "$stage"
     mkdir -p "$stage/binaries/linux64" "$stage/documentation" dist/fixtures
     CARGO_TARGET_DIR="$ROOT/target/fmu" cargo-zigbuild run --release --locked -q --target "$ZIG_TARGET" \
         -p "$pkg" --features "$pkg/export" --example "$example" -- "$stage/modelDescription.xml"
     cp "target/fmu/$ZIG_TRIPLE/release/lib$id.so" "$stage/binaries/linux64/$id.so"
+    stage_win64 "$stage" "$id"
     cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
     zip_folder "$stage" "$ROOT/dist/fixtures/$id.fmu"
     echo "packaged dist/fixtures/$id.fmu"

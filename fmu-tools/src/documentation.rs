@@ -158,8 +158,60 @@ pre{background:#f3f3f3;padding:.5rem;overflow-x:auto}\
 dt{font-weight:bold}dd{margin:0 0 .4rem 1.5rem}\
 nav ul{columns:2}";
 
-/// The whole `index.html` of model `M` in the workspace at `root`.
+/// What a platform folder of `binaries/` holds, for the page's facts: the library's file name
+/// ending and the systems it runs on.
+fn platform_fact(platform: &str, id: &str) -> String {
+    let (file, runs_on) = match platform {
+        "linux64" => (format!("{id}.so"), "Linux x86-64, GLIBC 2.17 or later"),
+        "win64" => (
+            format!("{id}.dll"),
+            "Windows x86-64, Windows 10 or later (imports only Windows system DLLs)",
+        ),
+        _ => (String::new(), ""),
+    };
+    if file.is_empty() {
+        format!("<code>binaries/{}/</code>", escape(platform))
+    } else {
+        format!(
+            "<code>binaries/{}/{}</code> ({runs_on})",
+            escape(platform),
+            escape(&file)
+        )
+    }
+}
+
+/// The platforms of an FMU being staged whose page goes to `dir` (its `documentation/`): the
+/// folders of `dir/../binaries/` that hold the library, sorted; `linux64` alone where there is
+/// no such folder (the page written outside an FMU).
+pub fn staged_platforms(dir: &Path, id: &str) -> Vec<String> {
+    let binaries = dir.join("..").join("binaries");
+    let mut found: Vec<String> = std::fs::read_dir(&binaries)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| e.file_name().into_string().ok())
+        .filter(|p| {
+            ["so", "dll", "dylib"]
+                .iter()
+                .any(|ext| binaries.join(p).join(format!("{id}.{ext}")).is_file())
+        })
+        .collect();
+    found.sort();
+    if found.is_empty() {
+        found.push("linux64".into());
+    }
+    found
+}
+
+/// The whole `index.html` of model `M` in the workspace at `root`, for an FMU with the Linux
+/// library only.
 pub fn index_html<M: Model>(root: &Path) -> Result<String, String> {
+    index_html_for::<M>(root, &["linux64".to_string()])
+}
+
+/// The whole `index.html` of model `M` in the workspace at `root`, for an FMU whose `binaries/`
+/// holds `platforms` (`linux64`, `win64`).
+pub fn index_html_for<M: Model>(root: &Path, platforms: &[String]) -> Result<String, String> {
     let info = M::info();
     let id = info.model_identifier;
     let read = |p: &Path| std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()));
@@ -204,13 +256,18 @@ pub fn index_html<M: Model>(root: &Path) -> Result<String, String> {
     let _ = write!(
         s,
         "<h2 id=\"facts\">Facts</h2>\n<dl>\n\
-         <dt>FMI</dt><dd>2.0 Co-Simulation, modelIdentifier <code>{}</code>, library <code>binaries/linux64/{}.so</code></dd>\n\
+         <dt>FMI</dt><dd>2.0 Co-Simulation, modelIdentifier <code>{}</code></dd>\n\
+         <dt>Platforms</dt><dd>{}</dd>\n\
          <dt>GUID</dt><dd><code>{}</code></dd>\n\
          <dt>Version</dt><dd>{}</dd>\n<dt>Author</dt><dd>{}</dd>\n\
          <dt>Default experiment</dt><dd>start {} s, stop {} s, communication step {} s</dd>\n\
          <dt>canInterpolateInputs</dt><dd>{}</dd>\n</dl>\n",
         escape(id),
-        escape(id),
+        platforms
+            .iter()
+            .map(|p| platform_fact(p, id))
+            .collect::<Vec<_>>()
+            .join("; "),
         escape(fmi2cs::guid::<M>()),
         escape(info.version),
         escape(info.author),
@@ -320,7 +377,11 @@ pub fn main_if_asked<M: Model>(root: &Path) -> bool {
     let dir = args
         .get(i + 1)
         .unwrap_or_else(|| fail("--documentation needs a folder".into()));
-    let html = index_html::<M>(root).unwrap_or_else(|e| fail(e));
+    let html = index_html_for::<M>(
+        root,
+        &staged_platforms(Path::new(dir), M::info().model_identifier),
+    )
+    .unwrap_or_else(|e| fail(e));
     let path = Path::new(dir).join("index.html");
     std::fs::create_dir_all(dir)
         .and_then(|()| std::fs::write(&path, html))
@@ -404,6 +465,27 @@ mod tests {
         assert!(html.contains("[figure: fig]"), "{html}");
         assert!(html.contains("&lt;b&gt;raw&lt;/b&gt;"), "{html}");
         assert!(!html.contains("docs/f.png"), "{html}");
+    }
+
+    #[test]
+    fn platforms_are_the_folders_of_binaries_that_hold_the_library() {
+        let d = std::env::temp_dir().join(format!("fmu-tools-platforms-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(d.join("documentation")).unwrap();
+        let doc = d.join("documentation");
+        assert_eq!(staged_platforms(&doc, "m"), ["linux64"]);
+        for (p, f) in [
+            ("win64", "m.dll"),
+            ("linux64", "m.so"),
+            ("darwin64", "other.dylib"),
+        ] {
+            std::fs::create_dir_all(d.join("binaries").join(p)).unwrap();
+            std::fs::write(d.join("binaries").join(p).join(f), b"").unwrap();
+        }
+        assert_eq!(staged_platforms(&doc, "m"), ["linux64", "win64"]);
+        assert!(platform_fact("win64", "m").contains("<code>binaries/win64/m.dll</code>"));
+        assert!(platform_fact("linux64", "m").contains("GLIBC 2.17"));
+        std::fs::remove_dir_all(&d).unwrap();
     }
 
     #[test]
