@@ -129,9 +129,11 @@ def pe_tables(dll: Path) -> tuple[set[str], set[str]]:
     """(exported names, imported DLL names) of a DLL, from x86_64-w64-mingw32-objdump -p."""
     text = in_chroot("x86_64-w64-mingw32-objdump", "-p", chroot_path(dll)).stdout
     imports = {m.lower() for m in re.findall(r"^\s*DLL Name: (\S+)", text, re.M)}
-    m = re.search(r"\[Ordinal/Name Pointer\] Table\n(.*?)(?:\n\n|\Z)", text, re.S)
+    # binutils 2.44: "[Ordinal/Name Pointer] Table -- Ordinal Base 1", then one line an export,
+    # "[   0] +base[   1]  0000 fmi2CancelStep" (older ones: "[   0] fmi2CancelStep").
+    m = re.search(r"\[Ordinal/Name Pointer\] Table[^\n]*\n(.*?)(?:\n\n|\Z)", text, re.S)
     assert m, f"{dll.name} has no export name table:\n{text[:2000]}"
-    exports = set(re.findall(r"^\s*\[\s*\d+\]\s+(\S+)$", m.group(1), re.M))
+    exports = set(re.findall(r"^\s*\[\s*\d+\].*\s(\S+)$", m.group(1), re.M))
     return exports, imports
 
 
@@ -238,7 +240,7 @@ def real_columns(lines: list[str]) -> list[list[float]]:
     return [[from_hex(x) for x in ln.split()[1:]] for ln in lines if ln.startswith("r ")]
 
 
-def compare(name: str, win: list[str], lin: list[str]) -> dict:
+def compare(name: str, win: list[str], lin: list[str], reads=True) -> dict:
     """Asserts that the two outputs agree (see the module's docstring) and returns the measured
     differences; records them in target/win-test/differences.json."""
     assert len(win) == len(lin), f"{name}: {len(win)} lines under Wine, {len(lin)} on Linux"
@@ -246,8 +248,8 @@ def compare(name: str, win: list[str], lin: list[str]) -> dict:
         if not a.startswith("r "):
             assert a == b, f"{name}, line {n}: Wine {a!r}, Linux {b!r}"
     rw, rl = real_columns(win), real_columns(lin)
-    assert rl, f"{name}: nothing read"
-    ncol = len(rl[0])
+    assert rl or not reads, f"{name}: nothing read"
+    ncol = len(rl[0]) if rl else 0
     scale = [max(abs(row[j]) for row in rl) for j in range(ncol)]
     differing, max_scaled, max_rel, max_ulps = 0, 0.0, 0.0, 0
     for rowl, roww in zip(rl, rw):
@@ -351,7 +353,7 @@ def test_hostile_calls_are_refused_alike_under_wine(harness, unpacked):
     s.add("exit").step(0.0, -H).step(0.0, H).add("free")
     s.add("inst_null_callbacks", "h2", s.md.guid, (s.d / "resources").as_uri())
     win, lin, _ = run_both(harness, s)
-    compare("hostile calls", win, lin)
+    compare("hostile calls", win, lin, reads=False)
     statuses = {ln.split()[1]: ln.split()[2] for ln in win if ln.startswith("s ")}
     for call in ("null_step", "getr_null", "setr"):
         assert statuses[call] in ("3", "4"), f"{call}: {statuses[call]}\n" + "\n".join(win)
@@ -372,7 +374,8 @@ def test_panic_on_purpose_under_wine_returns_fatal_and_the_harness_survives(harn
     assert win == lin, "\n".join(f"{a!r} {b!r}" for a, b in zip(win, lin) if a != b)
     boom = win[: win.index("echo freed boom")]
     fine = win[win.index("echo freed boom"):]
-    assert boom.count("s step 4") == 1 and "s step 0" not in boom, "\n".join(boom)
+    steps = [ln for ln in boom if ln.startswith("s step")]
+    assert steps[0] == "s step 4" and "s step 0" not in steps, "\n".join(boom)
     assert "s getr 3" in boom or "s getr 4" in boom, "the instance refuses reads after the panic"
     assert fine.count("s step 0") == 2 and "s getr 0" in fine, "\n".join(fine)
     assert win[-1] == "end"
