@@ -37,7 +37,7 @@ mod unit;
 
 pub use fmu::{Fmu, Ty, VarInfo};
 pub use grid::{Refine, Settings};
-pub use instance::{c_name, Instance};
+pub use instance::Instance;
 pub use plan::{Link, Override, Overrides, Plan};
 pub use ssd::Value;
 pub use system::{SavedSystem, System};
@@ -101,17 +101,18 @@ pub fn run(
     let mut system = Coupled::new(plan, made, &settings);
     system.initialize(plan, grid.start)?;
     sink(grid.start, &system.curr)?;
-    let ks = branch.map(|b| b.fine.expect("a refined grid").0);
+    // Where the branch starts (never, without one).
+    let ks = branch.map_or(u64::MAX, |b| b.ks);
     let mut saved = None;
     for k in 0..grid.steps {
-        if Some(k) == ks {
+        if k == ks {
             saved = system.save(grid.time(k))?;
         }
         system.step(plan, grid.time(k), grid.step(k))?;
         sink(grid.time(k + 1), &system.curr)?;
     }
-    let ran = match (branch, ks, branch_rows.as_mut()) {
-        (Some(fine), Some(ks), Some(rows)) => match saved {
+    let ran = match (branch, branch_rows.as_mut()) {
+        (Some(fine), Some(rows)) => match saved {
             Some(row) => {
                 system.restore(row, fine.time(ks))?;
                 rows(fine.time(ks), &system.curr)?;

@@ -4,9 +4,9 @@
 //! A sweep is a base scenario (the scenario JSON the study reads) and what to vary: scenario
 //! fields (`impact_speed`, `case`, `precrash_time`, `after_impact`, `communication_step`) and FMU
 //! parameters (`component.variable`), on a full grid or a Latin hypercube with a seed
-//! ([`Spec`], [`Spec::runs`]). Each run is the study's: [`study::run_scenario`] (the initial-speed
-//! search and the full run), then the criteria run ([`study::criteria_record`]) evaluated in
-//! memory; its row holds the values of [`study::summary_json`], flattened ([`COLUMNS`]), so a
+//! ([`Spec`], [`Spec::runs`]). Each run is the study's: [`study::run`] (the initial-speed
+//! search and the full run) with [`study::Record::Criteria`], the criteria run from the states
+//! at the impact evaluated in memory, as the study makes it; its row holds the values of [`study::summary_json`], flattened ([`COLUMNS`]), so a
 //! row equals the summary of the same scenario in a study, bit for bit.
 //!
 //! The runs are made by worker processes (`crashsim sweep-worker`, one per job slot, each
@@ -14,7 +14,7 @@
 //! becomes a row with that error, and the worker is restarted. A failed run is a row whose
 //! `status` is the error, never an abort.
 //!
-//! The result folder follows the study's rule ([`crate::outdir`]): complete or absent. The
+//! The result folder follows the study's rule ([`super::outdir`]): complete or absent. The
 //! rows finished so far are in a journal in the staging folder (`journal.jsonl`, every value
 //! as its bits); a sweep that is stopped (a signal, an error) or killed leaves `DIR` as it
 //! was and its journal beside it, and the next sweep into the same `DIR` takes up the
@@ -27,6 +27,7 @@
 //! `crashsim sweep`, which writes the two files; so both masters write the same bytes.
 
 mod design;
+mod fingerprint;
 mod journal;
 mod spec;
 mod table;
@@ -34,9 +35,10 @@ mod table;
 mod tests;
 
 pub use design::{latin_hypercube, SplitMix64};
+pub use fingerprint::fingerprint;
 pub use journal::{cells_of_summary, Row};
-pub use spec::{fingerprint, run_key, Design, Num, Run, Spec, MAX_RUNS};
-pub use table::{header, Cell, Kind, COLUMNS, NOT_COLUMNS};
+pub use spec::{run_key, Design, Num, Run, Spec, MAX_RUNS};
+pub use table::{header, Cell, Column, Kind, COLUMNS, CRITERIA_COLUMNS, NOT_COLUMNS};
 
 use super::outdir::ResultDir;
 use super::pool::{Answer, Job, Pool, Stop};
@@ -255,10 +257,7 @@ pub fn run(opts: &Options) -> Result<Summary, Error> {
                     "the run's worker process gave a bad row".into(),
                 ),
             },
-            Answer::Died(what) => Row::failed(
-                &runs[i].key,
-                format!("the run's worker process died: {what}"),
-            ),
+            Answer::Died(d) => Row::failed(&runs[i].key, died(d.status)),
         };
         writeln!(journal, "{}", row.line(i))
             .and_then(|_| journal.flush())
@@ -315,6 +314,20 @@ pub fn run(opts: &Options) -> Result<Summary, Error> {
         taken,
         failed: rows.iter().filter(|r| r.status != "ok").count(),
     })
+}
+
+/// The error of a run whose worker died, as the Dask master names it too
+/// (`python/crashsim_fmpy/sweep.py`): both masters write the same rows.
+fn died(status: std::process::ExitStatus) -> String {
+    use std::os::unix::process::ExitStatusExt;
+    match (status.signal(), status.code()) {
+        (Some(sig), _) => format!(
+            "the run's worker process died ({})",
+            super::child::signal_name(sig)
+        ),
+        (None, Some(c)) => format!("the run's worker process exited with status {c} without a row"),
+        _ => "the run's worker process ended without a row".into(),
+    }
 }
 
 /// The finished row of each run, where there is one: a finished sweep's in DIR, a stopped
