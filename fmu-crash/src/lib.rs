@@ -20,6 +20,7 @@
 
 pub mod layout;
 pub mod runtime;
+mod uri;
 
 use fmi2cs::{Io, Model, ModelInfo, Variable};
 use runtime::{Runtime, Saved};

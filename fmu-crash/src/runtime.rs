@@ -124,34 +124,13 @@ fn key_of(io: &Io, start: f64) -> Vec<u64> {
     key
 }
 
-/// The folder of `fmuResourceLocation` (a `file:` URI, percent-encoded).
+/// The folder of `fmuResourceLocation` (a `file:` URI, percent-encoded: [`crate::uri`]).
 fn resource_folder() -> Result<PathBuf, String> {
     let uri = fmi2cs::context::resource_location().ok_or_else(|| {
         "no fmuResourceLocation was given to fmi2Instantiate: crash.fmu needs its resources/ folder"
             .to_string()
     })?;
-    let rest = uri
-        .strip_prefix("file://localhost")
-        .or_else(|| uri.strip_prefix("file://"))
-        .or_else(|| uri.strip_prefix("file:"))
-        .ok_or_else(|| format!("fmuResourceLocation = {uri:?} is not a file: URI"))?;
-    let bytes = rest.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        if bytes[i] == b'%' && i + 2 < bytes.len() {
-            let hex = std::str::from_utf8(&bytes[i + 1..i + 3]).unwrap_or("");
-            if let Ok(b) = u8::from_str_radix(hex, 16) {
-                out.push(b);
-                i += 3;
-                continue;
-            }
-        }
-        out.push(bytes[i]);
-        i += 1;
-    }
-    use std::os::unix::ffi::OsStringExt;
-    let path = PathBuf::from(std::ffi::OsString::from_vec(out));
+    let path = crate::uri::path_of(&uri)?;
     if !path.join("SystemStructure.ssd").is_file() {
         return Err(format!(
             "fmuResourceLocation {uri:?}: {} holds no SystemStructure.ssd",
