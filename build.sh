@@ -111,20 +111,31 @@ install_prerequisites() {
     fi
 }
 
-# win_build PKG ID: the library ID of crate PKG with its `export` feature for Windows, in
-# $WIN_OUT/ID.dll (registered for stage_fmu in WIN_DLLS).
-win_build() {
-    local pkg=$1 id=$2
-    tools/windows/build.sh "$pkg"
-    WIN_DLLS[$id]="$WIN_OUT/$id.dll"
-}
+# The test fixtures (package_fixtures): crate, library (modelIdentifier), the example that writes
+# its modelDescription.xml.
+FIXTURES=(fixture-pi-controller:pi_controller:write-md
+    fixture-pi-controller-broken:pi_controller_broken:write-md-broken
+    fixture-pi-controller-segv:pi_controller_segv:write-md-segv)
 
+# build_windows: every DLL for Windows (tools/windows/build.sh), registered in WIN_DLLS for
+# stage_fmu. Two cargo runs in one target folder, which share the standard library built once:
+# the FMUs of fmus.txt and the fixtures together (each crate with its `export` feature; none
+# depends on another), then each system FMU of systems.txt alone (it links the models as rlibs,
+# which must not get their `export` feature: see package_system).
 build_windows() {
-    log "building FMUs for Windows (release, exported fmi2* symbols, in $WIN_OUT)"
-    local pkgs=()
-    for id in "${FMUS[@]}"; do pkgs+=("fmu-$id"); done
+    log "building the FMUs and the test fixtures for Windows (release, exported fmi2* symbols, in $WIN_OUT)"
+    local pkgs=() f pkg id
+    for id in "${FMUS[@]}"; do pkgs+=("fmu-$id"); WIN_DLLS[$id]="$WIN_OUT/$id.dll"; done
+    for f in "${FIXTURES[@]}"; do
+        IFS=: read -r pkg id _ <<<"$f"
+        pkgs+=("$pkg"); WIN_DLLS[$id]="$WIN_OUT/$id.dll"
+    done
     tools/windows/build.sh "${pkgs[@]}"
-    for id in "${FMUS[@]}"; do WIN_DLLS[$id]="$WIN_OUT/$id.dll"; done
+    for id in "${SYSTEMS[@]}"; do
+        log "building fmu-$id for Windows (release, in $WIN_OUT)"
+        tools/windows/build.sh "fmu-$id"
+        WIN_DLLS[$id]="$WIN_OUT/$id.dll"
+    done
 }
 
 build() {
@@ -258,7 +269,6 @@ package_fixture() {
     local stage="target/fmu-stage/fixtures/$id"
     CARGO_TARGET_DIR="$ROOT/target/fmu" cargo zigbuild --release --locked --target "$ZIG_TARGET" \
         -p "$pkg" --features "$pkg/export"
-    win_build "$pkg" "$id"
     rm -rf "$stage"
     mkdir -p "$stage/binaries/linux64" "$stage/documentation" dist/fixtures
     CARGO_TARGET_DIR="$ROOT/target/fmu" cargo-zigbuild run --release --locked -q --target "$ZIG_TARGET" \
@@ -277,9 +287,11 @@ package_fixtures() {
     # master must refuse, and one whose fmi2DoStep dereferences NULL in case 3 (crashsim/tests/
     # isolation.rs). Built one crate at a time so that none links another's exports.
     log "test fixtures: dist/fixtures/pi_controller.fmu, pi_controller_broken.fmu, pi_controller_segv.fmu"
-    package_fixture fixture-pi-controller pi_controller write-md
-    package_fixture fixture-pi-controller-broken pi_controller_broken write-md-broken
-    package_fixture fixture-pi-controller-segv pi_controller_segv write-md-segv
+    local f pkg id example
+    for f in "${FIXTURES[@]}"; do
+        IFS=: read -r pkg id example <<<"$f"
+        package_fixture "$pkg" "$id" "$example"
+    done
 }
 
 validate() {

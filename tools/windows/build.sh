@@ -3,7 +3,8 @@
 # their `export` feature (the fmi2* functions) for x86_64-pc-windows-gnu in the Windows
 # toolchain's chroot (tools/windows/setup.sh), release, into DIR (default target/win, a folder
 # of the repository) as DIR/x86_64-pc-windows-gnu/release/<lib>.dll. The first build also builds
-# the standard library from rust-src (about 2 minutes on 2 cores); later builds reuse it.
+# the standard library from rust-src (part of the first build's 6 minutes on 2 cores shared with
+# other work); later builds reuse it.
 # --clean PKG first removes PKG's own build output (for a rebuild, tests/test_windows.py).
 set -euo pipefail
 cd "$(dirname "$0")/../.."

@@ -2,17 +2,28 @@
 # is called. ROOT must be the repository root.
 #
 # The DLLs are built for x86_64-pc-windows-gnu in a Debian trixie chroot (tools/windows/setup.sh):
-# its rustc and cargo 1.85 with rust-src, from which cargo's -Zbuild-std builds the Windows
-# standard library, its mingw-w64 gcc 14 as the linker, and its Wine 10, in which
-# tests/test_windows.py runs the DLLs. Debian's packages are the only toolchain source here:
+# its rustc-web and cargo-web 1.96 with rust-web-src (the standard library's sources, at
+# /usr/lib/rustlib/src/rust/library), from which cargo's -Zbuild-std builds the Windows standard
+# library, its mingw-w64 gcc 14 as the linker, and its Wine 10, in which tests/test_windows.py
+# runs the DLLs. trixie's plain rustc is 1.85, too old for crash.dll's dependencies (the `fmi`
+# crate's zip, url and time need 1.86 to 1.89); rustc-web is Debian's newer Rust in trixie itself
+# (kept recent for the browsers), and it conflicts with rustc, so the chroot has this one only. Debian's packages are the only toolchain source here:
 # rustup cannot fetch a Windows standard library, bookworm's libstd-rust-dev-windows is Rust 1.63,
 # and bookworm's Wine 8 lacks bcryptprimitives.dll, which Rust's std for Windows imports.
 WIN_TRIPLE=x86_64-pc-windows-gnu
 WIN_SUITE=trixie
 WIN_CHROOT="${WIN_CHROOT:-$ROOT/build/win-chroot}"   # about 3 GB; build/ is not committed
 WIN_VENDOR="$ROOT/build/win-vendor"                 # the crates, vendored on the host
-# The chroot's packages; a change of this list makes setup.sh install again.
-WIN_CHROOT_PACKAGES=(rustc cargo rust-src gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 wine64 ca-certificates)
+# The chroot's packages; a change of this list makes setup.sh install again. libclang (the
+# library and its C headers, not clang itself) is for bindgen in fmi-sys's build script, which
+# crash.dll links through crashsim and the `fmi` crate (WIN_LIBCLANG: where it is).
+WIN_LLVM=19
+WIN_CHROOT_PACKAGES=(rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 wine64 ca-certificates
+    "libclang1-$WIN_LLVM" "libclang-common-$WIN_LLVM-dev")
+WIN_LIBCLANG=/usr/lib/llvm-$WIN_LLVM/lib
+# clang's own headers (stddef.h, mm_malloc.h, ...), which mingw's headers include: libclang looks
+# for them beside the file its symlink resolves to, where Debian does not put them.
+WIN_CLANG_RESOURCE=$WIN_LIBCLANG/clang/$WIN_LLVM
 # The Windows build's target folder, inside the repository (seen as /src in the chroot).
 WIN_TARGET_DIR=target/win
 WIN_OUT="$WIN_TARGET_DIR/$WIN_TRIPLE/release"
@@ -37,7 +48,8 @@ win_chroot() {
 # cargo take the flag). `--no-insert-timestamp`: no link time in the PE header, so that a rebuild
 # gives byte-identical DLLs; `-L native=...`: where rsbegin.o and rsend.o are (setup.sh).
 win_cargo() {
-    win_chroot env RUSTC_BOOTSTRAP=1 CARGO_HOME=/src/build/win-cargo-home \
+    win_chroot env RUSTC_BOOTSTRAP=1 CARGO_HOME=/src/build/win-cargo-home LIBCLANG_PATH="$WIN_LIBCLANG" \
+        BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu="-resource-dir=$WIN_CLANG_RESOURCE" \
         CARGO_TARGET_DIR="/src/$WIN_TARGET_DIR" \
         CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
         CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS="-C link-arg=-Wl,--no-insert-timestamp -L native=/opt/rtstartup" \

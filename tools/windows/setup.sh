@@ -3,7 +3,8 @@
 #
 #   1. Debian's debootstrap on the host (apt-get);
 #   2. a Debian trixie chroot in build/win-chroot (debootstrap --variant=minbase, from the mirror
-#      apt uses, WIN_MIRROR to override) with rustc, cargo, rust-src, mingw-w64 and wine64
+#      apt uses, WIN_MIRROR to override) with rustc-web, cargo-web, rust-web-src, mingw-w64,
+#      wine64 and libclang (bindgen)
 #      (tools/windows/env.sh: WIN_CHROOT_PACKAGES; a changed list installs again);
 #   3. rsbegin.o and rsend.o, which the windows-gnu link line names and -Zbuild-std does not
 #      build, compiled from rust-src's library/rtstartup into the chroot's /opt/rtstartup;
@@ -53,7 +54,10 @@ if [[ $(cat "$WIN_CHROOT/.packages-done" 2>/dev/null) != "$wanted" ]]; then
     log "installing in the chroot: $wanted"
     win_chroot sh -ec "apt-get update -qq
         DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $wanted >/dev/null
+        DEBIAN_FRONTEND=noninteractive apt-get autoremove -y -qq --purge >/dev/null
         apt-get clean"
+    # A changed toolchain compiles rsbegin.o and rsend.o again (step 3).
+    rm -rf "$WIN_CHROOT/opt/rtstartup"
     echo "$wanted" > "$WIN_CHROOT/.packages-done"
 fi
 
