@@ -23,7 +23,7 @@ import shutil
 import struct
 import subprocess
 import zipfile
-from pathlib import Path
+from pathlib import Path, PureWindowsPath
 
 import fmpy
 import pytest
@@ -54,7 +54,9 @@ def listed(name: str) -> list[str]:
 
 
 FMUS = listed("fmus.txt")
+SYSTEMS = listed("systems.txt")   # crash.fmu: the whole system, its runtime and the FMUs inside
 FIXTURES = ["pi_controller", "pi_controller_broken", "pi_controller_segv"]
+EVERY = FMUS + SYSTEMS + FIXTURES
 
 
 def in_chroot(*cmd, stdin: str | None = None, env: dict | None = None, check=True):
@@ -94,7 +96,7 @@ def work():
 def unpacked(work):
     """fmu id -> its FMU extracted under target/win-test/fmu/<id> (the chroot sees it)."""
     out = {}
-    for fmu_id in FMUS + FIXTURES:
+    for fmu_id in EVERY:
         d = work / "fmu" / fmu_id
         shutil.rmtree(d, ignore_errors=True)
         fmpy.extract(str(fmu_path(fmu_id)), unzipdir=str(d))
@@ -102,7 +104,7 @@ def unpacked(work):
     return out
 
 
-@pytest.mark.parametrize("fmu_id", FMUS + FIXTURES)
+@pytest.mark.parametrize("fmu_id", EVERY)
 def test_every_fmu_holds_both_platforms(fmu_id):
     with zipfile.ZipFile(fmu_path(fmu_id)) as z:
         names = set(z.namelist())
@@ -114,7 +116,7 @@ def test_every_fmu_holds_both_platforms(fmu_id):
     assert "linux64" in line and "win64" in line, f"fmpy info: {line!r}\n{info}"
 
 
-@pytest.mark.parametrize("fmu_id", FMUS)
+@pytest.mark.parametrize("fmu_id", FMUS + SYSTEMS)
 def test_documentation_lists_both_platforms(fmu_id):
     with zipfile.ZipFile(fmu_path(fmu_id)) as z:
         html = z.read("documentation/index.html").decode("utf-8")
@@ -138,17 +140,27 @@ def pe_tables(dll: Path) -> tuple[set[str], set[str]]:
 
 
 def elf_exports(so: Path) -> set[str]:
+    """Every function and object the .so exports (its defined dynamic symbols)."""
     out = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True,
                          check=True).stdout
-    return {ln.split()[-1] for ln in out.splitlines() if ln.split() and ln.split()[-1].startswith("fmi2")}
+    return {ln.split()[-1] for ln in out.splitlines() if len(ln.split()) == 3}
 
 
-@pytest.mark.parametrize("fmu_id", FMUS + FIXTURES)
+#: What a library may export besides the 34 fmi2* functions, on both platforms: crash.fmu's
+#: runtime links the `fmi` crate, whose fmi-sys defines the logger trampoline that its C logger
+#: calls as `#[no_mangle] extern "C" fn callback_log`, and rustc exports every #[no_mangle]
+#: function of a cdylib's crates. The FMI functions' names are all fmi2*, so it clashes with none.
+EXTRA_EXPORTS = {"crash": {"callback_log"}}
+
+
+@pytest.mark.parametrize("fmu_id", EVERY)
 def test_dll_exports_the_fmi_functions_and_imports_only_system_dlls(unpacked, fmu_id):
     d = unpacked[fmu_id]
     exports, imports = pe_tables(d / "binaries" / "win64" / f"{fmu_id}.dll")
     so_exports = elf_exports(d / "binaries" / "linux64" / f"{fmu_id}.so")
-    assert len(so_exports) == 34, sorted(so_exports)
+    fmi2 = {e for e in so_exports if e.startswith("fmi2")}
+    assert len(fmi2) == 34, sorted(fmi2)
+    assert so_exports - fmi2 == EXTRA_EXPORTS.get(fmu_id, set()), sorted(so_exports - fmi2)
     assert exports == so_exports, (f"only in the DLL: {sorted(exports - so_exports)}; "
                                    f"only in the .so: {sorted(so_exports - exports)}")
     foreign = sorted(i for i in imports if i not in SYSTEM_DLLS and not API_SET.match(i))
@@ -195,7 +207,7 @@ class Script:
         return self
 
     def inst(self, name):
-        return self.add("inst", name, self.md.guid, (self.d / "resources").as_uri())
+        return self.add("inst", name, self.md.guid, "{RESOURCES}")
 
     def setr(self, **values):
         return self.add("setr", *[w for k, v in values.items() for w in (self.vr[k], hexbits(v))])
@@ -216,8 +228,10 @@ class Script:
                 self.add(cmd, *vrs)
         return self
 
-    def text(self, library: str) -> str:
-        return "\n".join(self.lines).replace("{LIBRARY}", library) + "\n"
+    def text(self, library: str, resources: str) -> str:
+        """The script for one platform: LIBRARY the path of its library, RESOURCES the
+        fmuResourceLocation (a file: URI of the platform's own form)."""
+        return "\n".join(self.lines).replace("{LIBRARY}", library).replace("{RESOURCES}", resources) + "\n"
 
 
 def run_both(harness, script: Script, env: dict | None = None):
@@ -226,9 +240,13 @@ def run_both(harness, script: Script, env: dict | None = None):
     exe, linux = harness
     dll = script.d / "binaries" / "win64" / f"{script.id}.dll"
     so = script.d / "binaries" / "linux64" / f"{script.id}.so"
-    w = in_chroot(*WINE, chroot_path(exe), stdin=script.text(wine_path(dll)), env=env, check=False)
+    # Under Wine the FMU's folder is Z:\src\...: its resources are file:///Z:/src/.../resources.
+    win_resources = PureWindowsPath(wine_path(script.d / "resources")).as_uri()
+    w = in_chroot(*WINE, chroot_path(exe), stdin=script.text(wine_path(dll), win_resources), env=env,
+                  check=False)
     assert w.returncode == 0, f"the harness under Wine: exit {w.returncode}\n{w.stdout[-2000:]}\n{w.stderr[-3000:]}"
-    lin = subprocess.run([str(linux)], input=script.text(str(so)), capture_output=True, text=True,
+    lin = subprocess.run([str(linux)], input=script.text(str(so), (script.d / "resources").as_uri()),
+                         capture_output=True, text=True,
                          env={**os.environ, **(env or {})}, timeout=600)
     assert lin.returncode == 0, f"the harness on Linux: exit {lin.returncode}\n{lin.stderr[-3000:]}"
     wl, ll = w.stdout.splitlines(), lin.stdout.splitlines()
@@ -323,6 +341,36 @@ def test_occupant_on_a_prescribed_motion_under_wine_gives_the_linux_numbers(harn
     assert max(head) > 0.1, "the pulse moves the head"
 
 
+def test_crash_fmu_validation_run_under_wine_gives_the_linux_numbers(harness, unpacked):
+    """crash.fmu, the whole system as one FMU, in its validation run (case 1, 16.1 m/s at the
+    barrier, 0.4 s at its 1 ms step; tests/test_crash_fmu.py checks that the .so gives crashsim's
+    numbers bit for bit): under Wine its runtime reads its resources from a file:///Z:/... URI,
+    unpacks the component FMUs inside and loads their win64 DLLs, and every output at every step
+    agrees with the Linux run within the tolerance."""
+    d = unpacked["crash"]
+    for inner in sorted((d / "resources").glob("*.fmu")):
+        with zipfile.ZipFile(inner) as z:
+            assert any(n.startswith("binaries/win64/") and n.endswith(".dll") for n in z.namelist()), inner.name
+    s = Script(d, "crash").inst("crash").add("setup", hexbits(0.0))
+    s.seti(**{"controller.case": 1}).setr(**{"vehicle.v0": 16.1, "vehicle.barrier_distance": 0.0})
+    s.add("enter").add("exit").get_outputs()
+    n = 400
+    for i in range(n):
+        s.step(i * H, H).get_outputs()
+    s.add("terminate").add("free")
+    win, lin, err = run_both(harness, s)
+    assert "s inst ok" in win and "s exit 0" in win, "\n".join(win[:5]) + "\n" + err[-3000:]
+    assert win.count("s step 0") == n, err[-3000:]
+    compare("crash.fmu validation run", win, lin)
+    names = [v.name for v in s.outputs if v.type == "Real"]
+    rows = real_columns(lin)
+    assert len(rows) == n + 1 and len(names) == len(rows[0])
+    crush = [r[names.index("vehicle.crush")] for r in rows]
+    assert 0.55 <= max(crush) <= 0.70, "the validation run crushes the front end"
+    head = [r[names.index("occupant.head_displacement")] for r in rows]
+    assert max(head) > 0.1, "the impact moves the occupant's head"
+
+
 @pytest.mark.parametrize("case", [1, 2, 3, 4, 5])
 def test_controller_cases_under_wine_give_the_linux_numbers(harness, unpacked, case):
     """The controller's relay sequence (tests/test_abs_fmu.py's slip history, with a pitch that
@@ -351,7 +399,7 @@ def test_hostile_calls_are_refused_alike_under_wine(harness, unpacked):
     s = Script(unpacked["vehicle"], "vehicle").add("null_step").inst("h").add("step", hexbits(0.0), hexbits(H))
     s.add("setup", hexbits(0.0)).add("enter").add("getr_null", 3).setr(v0=float("nan"))
     s.add("exit").step(0.0, -H).step(0.0, H).add("free")
-    s.add("inst_null_callbacks", "h2", s.md.guid, (s.d / "resources").as_uri())
+    s.add("inst_null_callbacks", "h2", s.md.guid, "{RESOURCES}")
     win, lin, _ = run_both(harness, s)
     compare("hostile calls", win, lin, reads=False)
     statuses = {ln.split()[1]: ln.split()[2] for ln in win if ln.startswith("s ")}
