@@ -45,6 +45,12 @@ ZIG_TRIPLE=x86_64-unknown-linux-gnu
 ZIG_TARGET=$ZIG_TRIPLE.2.17
 export PATH="$VENV/bin:$PATH"   # cargo-zigbuild, zig (python -m ziglang), maturin
 
+# Windows: every FMU also holds binaries/win64/<id>.dll, built for x86_64-pc-windows-gnu in a
+# Debian trixie chroot (tools/windows/: setup.sh makes it, build.sh builds in it; output in
+# target/win/$WIN_TRIPLE/release/).
+. tools/windows/env.sh
+declare -A WIN_DLLS=()   # modelIdentifier -> the DLL stage_fmu packages as binaries/win64/<id>.dll
+
 # cargo on the FMU crates with their `export` feature, in a target folder of their own (so that
 # the workspace build, where the feature is off, never overwrites the packaged libraries).
 # `fmu_cargo build` links for GLIBC 2.17 (cargo zigbuild): target/fmu/$ZIG_TRIPLE/release/lib<id>.so.
@@ -121,8 +127,39 @@ start_master_build() {
     mkdir -p target
     cargo build --release --locked -p crashsim >target/master-build.log 2>&1 &
     MASTER_PID=$!
-    trap '[[ -n $MASTER_PID ]] && kill "$MASTER_PID" 2>/dev/null || true' EXIT
 }
+
+# The Windows toolchain (tools/windows/setup.sh: the Debian trixie chroot, the vendored crates) is
+# made in the background from the start too, beside the master's build and the Python packages
+# (most of its first run is downloading); build_windows waits for it. Not for `./build.sh run`,
+# whose FMUs hold linux64 only. In a session of its own (setsid), so that the EXIT trap stops
+# debootstrap and apt with it.
+WIN_SETUP_PID=""
+start_windows_setup() {
+    [[ $MODE == run ]] && return
+    log "making the Windows toolchain in the background: target/win-setup.log"
+    mkdir -p target
+    setsid tools/windows/setup.sh >target/win-setup.log 2>&1 &
+    WIN_SETUP_PID=$!
+}
+
+wait_windows_setup() {
+    if ! wait "$WIN_SETUP_PID"; then
+        WIN_SETUP_PID=""
+        cat target/win-setup.log >&2
+        echo "making the Windows toolchain failed (target/win-setup.log)" >&2
+        exit 1
+    fi
+    WIN_SETUP_PID=""
+}
+
+# A build that stops early stops what it started in the background.
+stop_background() {
+    [[ -n $MASTER_PID ]] && kill "$MASTER_PID" 2>/dev/null
+    [[ -n $WIN_SETUP_PID ]] && kill -- "-$WIN_SETUP_PID" 2>/dev/null
+    return 0
+}
+trap stop_background EXIT
 
 wait_master_build() {
     if ! wait "$MASTER_PID"; then
@@ -135,6 +172,34 @@ wait_master_build() {
     log "the master is built: $(tail -n 1 target/master-build.log | sed 's/^ *//')"
 }
 
+# The test fixtures (package_fixtures): crate, library (modelIdentifier), the example that writes
+# its modelDescription.xml.
+FIXTURES=(fixture-pi-controller:pi_controller:write-md
+    fixture-pi-controller-broken:pi_controller_broken:write-md-broken
+    fixture-pi-controller-segv:pi_controller_segv:write-md-segv)
+
+# build_windows: every DLL for Windows (tools/windows/build.sh), registered in WIN_DLLS for
+# stage_fmu. Two cargo runs in one target folder, which share the standard library built once:
+# the FMUs of fmus.txt and the fixtures together (each crate with its `export` feature; none
+# depends on another), then each system FMU of systems.txt alone (it links the models as rlibs,
+# which must not get their `export` feature: see package_system).
+build_windows() {
+    wait_windows_setup
+    log "building the FMUs and the test fixtures for Windows (release, exported fmi2* symbols, in $WIN_OUT)"
+    local pkgs=() f pkg id
+    for id in "${FMUS[@]}"; do pkgs+=("fmu-$id"); WIN_DLLS[$id]="$WIN_OUT/$id.dll"; done
+    for f in "${FIXTURES[@]}"; do
+        IFS=: read -r pkg id _ <<<"$f"
+        pkgs+=("$pkg"); WIN_DLLS[$id]="$WIN_OUT/$id.dll"
+    done
+    tools/windows/build.sh "${pkgs[@]}"
+    for id in "${SYSTEMS[@]}"; do
+        log "building fmu-$id for Windows (release, in $WIN_OUT)"
+        tools/windows/build.sh "fmu-$id"
+        WIN_DLLS[$id]="$WIN_OUT/$id.dll"
+    done
+}
+
 build() {
     # Each FMU's artefacts example (its documentation/, stage_fmu) builds in the same cargo run
     # as the libraries, on their compiled dependencies.
@@ -142,6 +207,7 @@ build() {
     local examples=()
     for id in "${FMUS[@]}"; do examples+=(--example "$id-artefacts"); done
     fmu_cargo build --lib "${examples[@]}"
+    if [[ $MODE != run ]]; then build_windows; fi
     wait_master_build
     # The staleness check of the generated files is for a changed tree (build, test); the study
     # runs the committed ones.
@@ -167,18 +233,28 @@ PYEOF
 }
 
 # stage_fmu ID: target/fmu-stage/ID with what every FMU of crate fmu-ID holds: its
-# modelDescription.xml, binaries/linux64/ID.so (GLIBC 2.17), documentation/ (variables.md,
-# index.html from the variable table and the READMEs per FMI 2.0 section 2.3, LICENSE.txt).
+# modelDescription.xml, binaries/linux64/ID.so (GLIBC 2.17), binaries/win64/ID.dll (where
+# built: WIN_DLLS), documentation/ (variables.md, index.html from the variable table and the
+# READMEs per FMI 2.0 section 2.3, with the platforms of binaries/, LICENSE.txt).
 stage_fmu() {
     local id=$1 stage="target/fmu-stage/$1"
     rm -rf "$stage"
     mkdir -p "$stage/binaries/linux64" "$stage/documentation"
     cp "fmu-$id/modelDescription.xml" "$stage/modelDescription.xml"
     cp "target/fmu/$ZIG_TRIPLE/release/lib$id.so" "$stage/binaries/linux64/$id.so"
+    stage_win64 "$stage" "$id"
     cp "fmu-$id/variables.md" "$stage/documentation/variables.md"
     "target/fmu/$ZIG_TRIPLE/release/examples/$id-artefacts" \
         --documentation "$stage/documentation" >/dev/null
     cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
+}
+
+# stage_win64 STAGE ID: STAGE/binaries/win64/ID.dll, if a Windows DLL of ID was built.
+stage_win64() {
+    local stage=$1 id=$2
+    [[ -n ${WIN_DLLS[$id]:-} ]] || return 0
+    mkdir -p "$stage/binaries/win64"
+    cp "${WIN_DLLS[$id]}" "$stage/binaries/win64/$id.dll"
 }
 
 package() {
@@ -263,6 +339,7 @@ package_fixture() {
     CARGO_TARGET_DIR="$ROOT/target/fmu" cargo-zigbuild run --release --locked -q --target "$ZIG_TARGET" \
         -p "$pkg" --features "$pkg/export" --example "$example" -- "$stage/modelDescription.xml"
     cp "target/fmu/$ZIG_TRIPLE/release/lib$id.so" "$stage/binaries/linux64/$id.so"
+    stage_win64 "$stage" "$id"
     cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
     zip_folder "$stage" "$ROOT/dist/fixtures/$id.fmu"
     echo "packaged dist/fixtures/$id.fmu"
@@ -275,9 +352,11 @@ package_fixtures() {
     # master must refuse, and one whose fmi2DoStep dereferences NULL in case 3 (crashsim/tests/
     # isolation.rs). Built one crate at a time so that none links another's exports.
     log "test fixtures: dist/fixtures/pi_controller.fmu, pi_controller_broken.fmu, pi_controller_segv.fmu"
-    package_fixture fixture-pi-controller pi_controller write-md
-    package_fixture fixture-pi-controller-broken pi_controller_broken write-md-broken
-    package_fixture fixture-pi-controller-segv pi_controller_segv write-md-segv
+    local f pkg id example
+    for f in "${FIXTURES[@]}"; do
+        IFS=: read -r pkg id example <<<"$f"
+        package_fixture "$pkg" "$id" "$example"
+    done
 }
 
 validate() {
@@ -353,6 +432,7 @@ run_tests() {
 
 install_system_packages
 start_master_build
+start_windows_setup
 install_python_packages
 build
 package
