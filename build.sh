@@ -144,12 +144,7 @@ start_windows_setup() {
 }
 
 wait_windows_setup() {
-    if ! wait "$WIN_SETUP_PID"; then
-        WIN_SETUP_PID=""
-        cat target/win-setup.log >&2
-        echo "making the Windows toolchain failed (target/win-setup.log)" >&2
-        exit 1
-    fi
+    wait_for "$WIN_SETUP_PID" target/win-setup.log "making the Windows toolchain"
     WIN_SETUP_PID=""
 }
 
@@ -161,13 +156,17 @@ stop_background() {
 }
 trap stop_background EXIT
 
-wait_master_build() {
-    if ! wait "$MASTER_PID"; then
-        MASTER_PID=""
-        cat target/master-build.log >&2
-        echo "building the master failed (target/master-build.log)" >&2
+# wait_for PID LOG WHAT: waits for the background job PID; if it failed, shows its LOG and stops.
+wait_for() {
+    if ! wait "$1"; then
+        cat "$2" >&2
+        echo "$3 failed ($2)" >&2
         exit 1
     fi
+}
+
+wait_master_build() {
+    wait_for "$MASTER_PID" target/master-build.log "building the master"
     MASTER_PID=""
     log "the master is built: $(tail -n 1 target/master-build.log | sed 's/^ *//')"
 }

@@ -279,6 +279,10 @@ impl Inst {
             VarType::Real => self.set_real(&[v.vr], &[value]),
             VarType::Integer => self.set_integer(&[v.vr], &[value as i32]),
             VarType::Boolean => self.set_boolean(&[v.vr], &[(value != 0.0) as i32]),
+            other => unreachable!(
+                "{name}: <{}>, refused by ModelDescription::parse",
+                other.name()
+            ),
         }
     }
 
@@ -298,6 +302,11 @@ impl Inst {
                 let (st, x) = self.get_boolean(&[v.vr]);
                 (st, x[0] as u32 as u64)
             }
+            other => unreachable!(
+                "{}: <{}>, refused by ModelDescription::parse",
+                v.name,
+                other.name()
+            ),
         }
     }
 

@@ -4,32 +4,10 @@
 use crate::Vr;
 use crashsim::engine::md as engine;
 
-/// The base types of the variables: fmi2cs's own (an fmi2cs FMU has no String variables).
-pub use fmi2cs::VarType;
-
-#[derive(Clone, Debug)]
-pub struct Var {
-    pub name: String,
-    pub vr: Vr,
-    pub ty: VarType,
-    pub causality: String,
-    pub variability: String,
-    pub start: Option<f64>,
-    pub min: Option<f64>,
-    pub max: Option<f64>,
-}
-
-impl Var {
-    pub fn is_input(&self) -> bool {
-        self.causality == "input"
-    }
-    pub fn is_output(&self) -> bool {
-        self.causality == "output"
-    }
-    pub fn is_parameter(&self) -> bool {
-        self.causality == "parameter"
-    }
-}
+/// The variables as the master reads them; their base types (`Ty`, here `VarType`) are only
+/// Real, Integer and Boolean, which [`ModelDescription::parse`] makes sure of (an fmi2cs FMU
+/// has no others).
+pub use engine::{Ty as VarType, Var};
 
 #[derive(Clone, Debug)]
 pub struct ModelDescription {
@@ -42,12 +20,10 @@ pub struct ModelDescription {
     pub vars: Vec<Var>,
 }
 
-/// The base type of a variable of ours, or the error the suite reports for another.
-fn var_type(v: &engine::Var) -> Result<VarType, String> {
+/// Refuses a variable of a base type the suite does not test, naming it.
+fn check_type(v: &Var) -> Result<(), String> {
     match v.ty {
-        engine::Ty::Real => Ok(VarType::Real),
-        engine::Ty::Integer => Ok(VarType::Integer),
-        engine::Ty::Boolean => Ok(VarType::Boolean),
+        VarType::Real | VarType::Integer | VarType::Boolean => Ok(()),
         other => Err(format!(
             "ScalarVariable \"{}\": type <{}> is not supported (allowed: <Real>, <Integer>, <Boolean>)",
             v.name,
@@ -69,22 +45,7 @@ impl ModelDescription {
         let required = |x: Option<f64>, name: &str| {
             x.ok_or_else(|| format!("<DefaultExperiment> has no attribute {name}"))
         };
-        let vars = md
-            .vars
-            .into_iter()
-            .map(|v| {
-                Ok(Var {
-                    ty: var_type(&v)?,
-                    name: v.name,
-                    vr: v.vr,
-                    causality: v.causality,
-                    variability: v.variability,
-                    start: v.start,
-                    min: v.min,
-                    max: v.max,
-                })
-            })
-            .collect::<Result<Vec<_>, String>>()?;
+        md.vars.iter().try_for_each(check_type)?;
         Ok(ModelDescription {
             guid: md.guid,
             model_identifier: md.model_identifier,
@@ -92,7 +53,7 @@ impl ModelDescription {
             stop_time: required(de.stop_time, "stopTime")?,
             step_size: required(de.step_size, "stepSize")?,
             can_interpolate_inputs: md.can_interpolate_inputs,
-            vars,
+            vars: md.vars,
         })
     }
 

@@ -664,7 +664,7 @@ fn out_of_range_parameters_are_refused_at_exit_initialization() {
                 &inst,
                 st,
                 ERROR,
-                &[&format!("fmi2Get{}: {outside}", y.ty.as_str())],
+                &[&format!("fmi2Get{}: {outside}", y.ty.name())],
             );
             if n == 0 {
                 row(
@@ -1104,6 +1104,7 @@ fn bits_of(ty: VarType, x: f64) -> u64 {
         VarType::Real => x.to_bits(),
         VarType::Integer => x as i32 as u32 as u64,
         VarType::Boolean => (x != 0.0) as u64,
+        other => unreachable!("the suite has no <{}> (TYPES)", other.name()),
     }
 }
 
@@ -1113,6 +1114,7 @@ fn set_as(inst: &mut Inst, ty: VarType, vr: Vr) -> i32 {
         VarType::Real => inst.set_real(&[vr], &[1.0]),
         VarType::Integer => inst.set_integer(&[vr], &[1]),
         VarType::Boolean => inst.set_boolean(&[vr], &[1]),
+        other => unreachable!("the suite has no <{}> (TYPES)", other.name()),
     }
 }
 
@@ -1122,6 +1124,7 @@ fn get_as(inst: &Inst, ty: VarType, vr: Vr) -> i32 {
         VarType::Real => inst.get_real(&[vr]).0,
         VarType::Integer => inst.get_integer(&[vr]).0,
         VarType::Boolean => inst.get_boolean(&[vr]).0,
+        other => unreachable!("the suite has no <{}> (TYPES)", other.name()),
     }
 }
 
@@ -1146,22 +1149,22 @@ fn type_mismatch(id: &str) {
                     "value reference {} is {} of type {}, not {}",
                     v.vr,
                     v.name,
-                    v.ty.as_str(),
-                    wrong.as_str()
+                    v.ty.name(),
+                    wrong.name()
                 );
                 let st = set_as(&mut inst, wrong, v.vr);
-                let msg = format!("fmi2Set{}: {what}", wrong.as_str());
+                let msg = format!("fmi2Set{}: {what}", wrong.name());
                 refused(
                     &inst,
-                    &format!("fmi2Set{}({})", wrong.as_str(), v.name),
+                    &format!("fmi2Set{}({})", wrong.name(), v.name),
                     st,
                     &[&msg],
                 );
                 let st = get_as(&inst, wrong, v.vr);
-                let msg = format!("fmi2Get{}: {what}", wrong.as_str());
+                let msg = format!("fmi2Get{}: {what}", wrong.name());
                 refused(
                     &inst,
-                    &format!("fmi2Get{}({})", wrong.as_str(), v.name),
+                    &format!("fmi2Get{}({})", wrong.name(), v.name),
                     st,
                     &[&msg],
                 );
@@ -1188,7 +1191,7 @@ fn not_settable(id: &str) {
                 let st = set_as(&mut inst, y.ty, y.vr);
                 let msg = format!(
                     "fmi2Set{}: cannot set {} (vr {}): its causality is output",
-                    y.ty.as_str(),
+                    y.ty.name(),
                     y.name,
                     y.vr
                 );
@@ -1196,7 +1199,7 @@ fn not_settable(id: &str) {
                     &inst,
                     &format!(
                         "fmi2Set{}(output {}) in {}",
-                        y.ty.as_str(),
+                        y.ty.name(),
                         y.name,
                         phase.name()
                     ),
@@ -1215,7 +1218,7 @@ fn not_settable(id: &str) {
                     let st = inst.set_by_name(&p.name, p.start.unwrap() + 1.0);
                     let msg = format!(
                         "fmi2Set{}: cannot set {} (vr {}): it is a fixed parameter and the instance is in state StepComplete (set parameters before fmi2ExitInitializationMode)",
-                        p.ty.as_str(),
+                        p.ty.name(),
                         p.name,
                         p.vr
                     );
@@ -1223,7 +1226,7 @@ fn not_settable(id: &str) {
                         &inst,
                         &format!(
                             "fmi2Set{}(fixed parameter {}) in StepComplete",
-                            p.ty.as_str(),
+                            p.ty.name(),
                             p.name
                         ),
                         st,

@@ -39,7 +39,7 @@ win_chroot() {
         mount --bind "$r" "$c/src"
         mount -t proc proc "$c/proc"
         mount --rbind /dev "$c/dev"
-        exec chroot "$c" /usr/bin/env -i PATH=/usr/local/bin:/usr/bin:/bin HOME=/root \
+        exec chroot "$c" /usr/bin/env -i PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin HOME=/root \
             LANG=C.UTF-8 /bin/sh -ec "cd /src; exec \"\$@\"" sh "$@"' \
         sh "$WIN_CHROOT" "$ROOT" "$@"
 }
