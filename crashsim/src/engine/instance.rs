@@ -4,7 +4,7 @@
 //! master needs (`fmi2SetRealInputDerivatives`, the FMU-state calls among them): it is the one
 //! place where the master touches raw FMI calls.
 
-use super::fmu::Fmu;
+use super::fmu::{Binding, Fmu};
 use crate::Error;
 use fmi_sys::fmi2 as b;
 use std::ffi::CString;
@@ -25,6 +25,14 @@ pub struct Instance {
     serialized: bool,
 }
 
+/// The FMI 2.0 functions of an instance's FMU ([`Instance::new`] takes no other).
+fn fmi2(fmu: &Fmu) -> &b::Fmi2Binding {
+    match &fmu.binding {
+        Binding::Fmi2(b) => b,
+        Binding::Fmi3(_) => unreachable!("Instance::new refuses an FMI 3.0 FMU"),
+    }
+}
+
 fn status_name(s: b::fmi2Status) -> &'static str {
     match s {
         b::fmi2Status_fmi2OK => "fmi2OK",
@@ -40,6 +48,12 @@ fn status_name(s: b::fmi2Status) -> &'static str {
 impl Instance {
     /// `fmi2Instantiate` with fmi-sys's logger (messages go to the `log` facade).
     pub fn new(fmu: Arc<Fmu>, name: &str, logging_on: bool) -> Result<Self, Error> {
+        let Binding::Fmi2(binding) = &fmu.binding else {
+            return Err(Error::new(format!(
+                "{name} ({}): an FMI 3.0 FMU (engine::Instance3 instantiates it)",
+                fmu.path.display()
+            )));
+        };
         let callbacks = Box::new(b::fmi2CallbackFunctions {
             logger: Some(b::logger::callback_logger_handler),
             allocateMemory: Some(libc_calloc),
@@ -53,7 +67,7 @@ impl Instance {
         super::logging::clear_last_error();
         // SAFETY: arguments are valid C strings and a callback struct that outlives the instance.
         let c = unsafe {
-            fmu.binding.fmi2Instantiate(
+            binding.fmi2Instantiate(
                 cname.as_ptr(),
                 b::fmi2Type_fmi2CoSimulation,
                 guid.as_ptr(),
@@ -96,7 +110,7 @@ impl Instance {
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
         // SAFETY: `c` is a live component of this binding.
         let s = unsafe {
-            self.fmu.binding.fmi2SetupExperiment(
+            fmi2(&self.fmu).fmi2SetupExperiment(
                 self.c,
                 0,
                 0.0,
@@ -109,26 +123,24 @@ impl Instance {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), Error> {
-        let s = unsafe { self.fmu.binding.fmi2EnterInitializationMode(self.c) };
+        let s = unsafe { fmi2(&self.fmu).fmi2EnterInitializationMode(self.c) };
         self.check("fmi2EnterInitializationMode", s)
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), Error> {
-        let s = unsafe { self.fmu.binding.fmi2ExitInitializationMode(self.c) };
+        let s = unsafe { fmi2(&self.fmu).fmi2ExitInitializationMode(self.c) };
         self.check("fmi2ExitInitializationMode", s)
     }
 
     pub fn terminate(&mut self) -> Result<(), Error> {
-        let s = unsafe { self.fmu.binding.fmi2Terminate(self.c) };
+        let s = unsafe { fmi2(&self.fmu).fmi2Terminate(self.c) };
         self.check("fmi2Terminate", s)
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
         assert_eq!(vrs.len(), values.len());
         let s = unsafe {
-            self.fmu
-                .binding
-                .fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+            fmi2(&self.fmu).fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
         };
         self.check("fmi2SetReal", s)
     }
@@ -136,45 +148,35 @@ impl Instance {
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
         assert_eq!(vrs.len(), values.len());
         let s = unsafe {
-            self.fmu
-                .binding
-                .fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+            fmi2(&self.fmu).fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
         };
         self.check("fmi2GetReal", s)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
         let s = unsafe {
-            self.fmu
-                .binding
-                .fmi2SetInteger(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+            fmi2(&self.fmu).fmi2SetInteger(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
         };
         self.check("fmi2SetInteger", s)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
         let s = unsafe {
-            self.fmu
-                .binding
-                .fmi2GetInteger(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+            fmi2(&self.fmu).fmi2GetInteger(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
         };
         self.check("fmi2GetInteger", s)
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
         let s = unsafe {
-            self.fmu
-                .binding
-                .fmi2SetBoolean(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+            fmi2(&self.fmu).fmi2SetBoolean(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
         };
         self.check("fmi2SetBoolean", s)
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
         let s = unsafe {
-            self.fmu
-                .binding
-                .fmi2GetBoolean(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+            fmi2(&self.fmu).fmi2GetBoolean(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
         };
         self.check("fmi2GetBoolean", s)
     }
@@ -186,14 +188,14 @@ impl Instance {
         orders: &[i32],
         values: &[f64],
     ) -> Result<(), Error> {
-        let Ok(_) = self.fmu.binding.fmi2SetRealInputDerivatives else {
+        let Ok(_) = fmi2(&self.fmu).fmi2SetRealInputDerivatives else {
             return Err(Error::new(format!(
                 "{}: the binary does not export fmi2SetRealInputDerivatives",
                 self.name
             )));
         };
         let s = unsafe {
-            self.fmu.binding.fmi2SetRealInputDerivatives(
+            fmi2(&self.fmu).fmi2SetRealInputDerivatives(
                 self.c,
                 vrs.as_ptr(),
                 vrs.len(),
@@ -206,7 +208,7 @@ impl Instance {
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
         let no_set_prior = (self.saved.is_null() && !self.serialized) as b::fmi2Boolean;
-        let s = unsafe { self.fmu.binding.fmi2DoStep(self.c, t, h, no_set_prior) };
+        let s = unsafe { fmi2(&self.fmu).fmi2DoStep(self.c, t, h, no_set_prior) };
         self.check("fmi2DoStep", s)
     }
 
@@ -218,7 +220,7 @@ impl Instance {
         }
         // SAFETY: `c` is live; `saved` is null or a state of this instance, which the call
         // updates in place.
-        let s = unsafe { self.fmu.binding.fmi2GetFMUstate(self.c, &mut self.saved) };
+        let s = unsafe { fmi2(&self.fmu).fmi2GetFMUstate(self.c, &mut self.saved) };
         self.check("fmi2GetFMUstate", s)?;
         Ok(true)
     }
@@ -232,7 +234,7 @@ impl Instance {
             )));
         }
         // SAFETY: `saved` is a live state of this instance.
-        let s = unsafe { self.fmu.binding.fmi2SetFMUstate(self.c, self.saved) };
+        let s = unsafe { fmi2(&self.fmu).fmi2SetFMUstate(self.c, self.saved) };
         self.check("fmi2SetFMUstate", s)
     }
 }
@@ -242,9 +244,9 @@ impl Drop for Instance {
         // SAFETY: `c` is live and freed exactly once, its saved state (if any) before it.
         unsafe {
             if !self.saved.is_null() {
-                self.fmu.binding.fmi2FreeFMUstate(self.c, &mut self.saved);
+                fmi2(&self.fmu).fmi2FreeFMUstate(self.c, &mut self.saved);
             }
-            self.fmu.binding.fmi2FreeInstance(self.c)
+            fmi2(&self.fmu).fmi2FreeInstance(self.c)
         };
     }
 }
@@ -272,7 +274,7 @@ impl Instance {
     /// `fmi2FreeFMUstate` (for an FMU that declares `canGetAndSetFMUstate` and
     /// `canSerializeFMUstate`; the caller checks the declaration).
     pub fn serialize_state(&mut self) -> Result<Vec<u8>, Error> {
-        let bd = &self.fmu.binding;
+        let bd = fmi2(&self.fmu);
         if bd.fmi2GetFMUstate.is_err()
             || bd.fmi2SerializedFMUstateSize.is_err()
             || bd.fmi2SerializeFMUstate.is_err()
@@ -306,7 +308,7 @@ impl Instance {
     /// Sets the instance to a state [`Instance::serialize_state`] gave: `fmi2DeSerializeFMUstate`,
     /// `fmi2SetFMUstate`, `fmi2FreeFMUstate`.
     pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), Error> {
-        let bd = &self.fmu.binding;
+        let bd = fmi2(&self.fmu);
         if bd.fmi2DeSerializeFMUstate.is_err()
             || bd.fmi2SetFMUstate.is_err()
             || bd.fmi2FreeFMUstate.is_err()

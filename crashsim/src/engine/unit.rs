@@ -11,6 +11,8 @@
 //! `fmi2Boolean` (`i32`, 0 = false), input derivatives come with their orders.
 
 use super::instance::Instance;
+use super::instance3::Instance3;
+use super::md::FmiVersion;
 use super::plan::Plan;
 use crate::Error;
 use std::sync::Arc;
@@ -79,16 +81,17 @@ pub trait Units {
     fn make(&mut self, plan: &Plan, i: usize) -> Result<Box<dyn Unit>, Error>;
 }
 
-/// The plan's FMUs, instantiated through the C ABI under their component names.
+/// The plan's FMUs, instantiated through the C ABI under their component names, each through
+/// the API of its FMI version.
 pub struct Fmus;
 
 impl Units for Fmus {
     fn make(&mut self, plan: &Plan, i: usize) -> Result<Box<dyn Unit>, Error> {
-        Ok(Box::new(Instance::new(
-            Arc::clone(&plan.fmus[i]),
-            &plan.names[i],
-            false,
-        )?))
+        let fmu = Arc::clone(&plan.fmus[i]);
+        Ok(match fmu.fmi_version {
+            FmiVersion::V2 => Box::new(Instance::new(fmu, &plan.names[i], false)?),
+            FmiVersion::V3 => Box::new(Instance3::new(fmu, &plan.names[i], false)?),
+        })
     }
 }
 

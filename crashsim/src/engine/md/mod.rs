@@ -1,11 +1,22 @@
-//! The one reader of an FMI 2.0 `modelDescription.xml`: the master's ([`super::Fmu`]),
-//! crash.fmu's (a component's interface, read from its zip) and the conformance suite's.
+//! The one reader of a Co-Simulation FMU's `modelDescription.xml`, FMI 2.0 or 3.0: the
+//! master's ([`super::Fmu`]), crash.fmu's (a component's interface, read from its zip) and the
+//! conformance suite's.
 //!
 //! It is parsed as XML (any layout, attribute order, quoting, entities and comments) and is as
 //! lenient as an importer must be with what the standard makes optional (no
 //! `<DefaultExperiment>`, String and Enumeration variables), but it refuses what is malformed: a
 //! missing required attribute, a number or boolean that is not one, two elements where the
-//! schema allows one. Every error names the element, the attribute and the value.
+//! schema allows one. Every error names the element, the attribute and the value. An FMI 3.0
+//! description is read into the same facts: `Float64`, `Int32` and `Boolean` variables as Real,
+//! Integer and Boolean, the `instantiationToken` as the GUID; variables of the other FMI 3 types
+//! and array variables are refused, naming them, since the master cannot drive them.
+
+/// The FMI version of a model description (`fmiVersion`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FmiVersion {
+    V2,
+    V3,
+}
 
 /// FMI 2.0 base type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -80,6 +91,8 @@ pub struct DefaultExperiment {
 /// What the project reads of a Co-Simulation FMU's model description.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelDescription {
+    pub fmi_version: FmiVersion,
+    /// FMI 2.0's `guid`, FMI 3.0's `instantiationToken`.
     pub guid: String,
     pub model_identifier: String,
     pub can_interpolate_inputs: bool,
@@ -145,16 +158,10 @@ fn child<'a, 'i>(parent: Node<'a, 'i>, name: &str) -> Result<Node<'a, 'i>, Strin
 }
 
 impl Var {
+    /// An FMI 2.0 `<ScalarVariable>` with its type element.
     fn parse(sv: Node) -> Result<Var, String> {
         let name = attr(sv, "name")?;
         let ctx = |e: String| format!("ScalarVariable \"{name}\": {e}");
-        let vr_text = attr(sv, "valueReference").map_err(ctx)?;
-        let vr = vr_text.trim().parse().map_err(|_| {
-            ctx(format!(
-                "valueReference = \"{vr_text}\" is not an unsigned 32-bit integer (0..={})",
-                u32::MAX
-            ))
-        })?;
         let allowed = || {
             let names: Vec<String> = Ty::ALL.iter().map(|t| format!("<{}>", t.name())).collect();
             names.join(", ")
@@ -173,23 +180,67 @@ impl Var {
                     allowed()
                 ))
             })?;
+        Var::of(sv, te, ty, "continuous").map_err(ctx)
+    }
+
+    /// An FMI 3.0 variable element (`<Float64>`, `<Int32>`, ...), which holds its attributes.
+    fn parse3(v: Node) -> Result<Var, String> {
+        let tag = v.tag_name().name();
+        let name = attr(v, "name")?;
+        let ctx = |e: String| format!("<{tag}> variable \"{name}\": {e}");
+        let ty = match tag {
+            "Float64" => Ty::Real,
+            "Int32" => Ty::Integer,
+            "Boolean" => Ty::Boolean,
+            "String" => Ty::String,
+            "Enumeration" => Ty::Enumeration,
+            _ => {
+                return Err(ctx(
+                    "this master drives only <Float64>, <Int32>, <Boolean>, <String> and \
+                     <Enumeration> variables"
+                        .into(),
+                ))
+            }
+        };
+        if v.children().any(|n| n.has_tag_name("Dimension")) {
+            return Err(ctx(
+                "an array variable (<Dimension>): this master drives scalars only".into(),
+            ));
+        }
+        let variability = if ty == Ty::Real {
+            "continuous"
+        } else {
+            "discrete"
+        };
+        Var::of(v, v, ty, variability).map_err(ctx)
+    }
+
+    /// The variable of element `sv` whose values (start, unit, range) are on element `te`.
+    fn of(sv: Node, te: Node, ty: Ty, variability: &str) -> Result<Var, String> {
+        let vr_text = attr(sv, "valueReference")?;
+        let vr = vr_text.trim().parse().map_err(|_| {
+            format!(
+                "valueReference = \"{vr_text}\" is not an unsigned 32-bit integer (0..={})",
+                u32::MAX
+            )
+        })?;
         let start = match (ty, te.attribute("start")) {
-            (Ty::Boolean, Some(s)) => Some(xs_bool(te, "start", s).map_err(ctx)? as u8 as f64),
+            (Ty::Boolean, Some(s)) => Some(xs_bool(te, "start", s)? as u8 as f64),
             (Ty::String, _) => None,
-            _ => number(te, "start").map_err(ctx)?,
+            _ => number(te, "start")?,
         };
         let range = |a: &str| match ty {
-            Ty::Real | Ty::Integer | Ty::Enumeration => number(te, a).map_err(ctx),
+            Ty::Real | Ty::Integer | Ty::Enumeration => number(te, a),
             Ty::Boolean | Ty::String => Ok(None),
         };
         Ok(Var {
-            name: name.to_string(),
+            name: attr(sv, "name")?.to_string(),
             vr,
             ty,
             causality: sv.attribute("causality").unwrap_or("local").to_string(),
             variability: sv
                 .attribute("variability")
-                .unwrap_or("continuous")
+                .unwrap_or(variability)
                 .to_string(),
             start,
             unit: (ty == Ty::Real)
@@ -225,20 +276,42 @@ impl ModelDescription {
                 })
             })
             .transpose()?;
-        let vars = child(root, "ModelVariables")?
-            .children()
-            .filter(|n| n.has_tag_name("ScalarVariable"))
-            .map(Var::parse)
-            .collect::<Result<Vec<_>, _>>()?;
-        Ok(ModelDescription {
-            guid: attr(root, "guid")?.to_string(),
-            model_identifier: attr(cs, "modelIdentifier")?.to_string(),
-            can_interpolate_inputs: flag(cs, "canInterpolateInputs")?,
-            can_get_and_set_fmu_state: flag(cs, "canGetAndSetFMUstate")?,
-            can_serialize_fmu_state: flag(cs, "canSerializeFMUstate")?,
-            default_experiment,
-            vars,
-        })
+        let version = attr(root, "fmiVersion")?;
+        let variables = child(root, "ModelVariables")?;
+        match version.trim().split('.').next() {
+            Some("2") => Ok(ModelDescription {
+                fmi_version: FmiVersion::V2,
+                guid: attr(root, "guid")?.to_string(),
+                model_identifier: attr(cs, "modelIdentifier")?.to_string(),
+                can_interpolate_inputs: flag(cs, "canInterpolateInputs")?,
+                can_get_and_set_fmu_state: flag(cs, "canGetAndSetFMUstate")?,
+                can_serialize_fmu_state: flag(cs, "canSerializeFMUstate")?,
+                default_experiment,
+                vars: variables
+                    .children()
+                    .filter(|n| n.has_tag_name("ScalarVariable"))
+                    .map(Var::parse)
+                    .collect::<Result<_, _>>()?,
+            }),
+            // FMI 3.0 Co-Simulation has no input derivatives (canInterpolateInputs is gone).
+            Some("3") => Ok(ModelDescription {
+                fmi_version: FmiVersion::V3,
+                guid: attr(root, "instantiationToken")?.to_string(),
+                model_identifier: attr(cs, "modelIdentifier")?.to_string(),
+                can_interpolate_inputs: false,
+                can_get_and_set_fmu_state: flag(cs, "canGetAndSetFMUState")?,
+                can_serialize_fmu_state: flag(cs, "canSerializeFMUState")?,
+                default_experiment,
+                vars: variables
+                    .children()
+                    .filter(|n| n.is_element() && !n.has_tag_name("Annotations"))
+                    .map(Var::parse3)
+                    .collect::<Result<_, _>>()?,
+            }),
+            _ => Err(format!(
+                "<fmiModelDescription fmiVersion=\"{version}\">: this reader reads FMI 2.0 and 3.0"
+            )),
+        }
     }
 }
 

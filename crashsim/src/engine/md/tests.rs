@@ -55,7 +55,7 @@ fn any_layout_parses_to_the_same_facts() {
 
 #[test]
 fn what_the_standard_makes_optional_may_be_absent() {
-    let bare = "<fmiModelDescription guid='g'><CoSimulation modelIdentifier='m'/>\
+    let bare = "<fmiModelDescription fmiVersion='2.0' guid='g'><CoSimulation modelIdentifier='m'/>\
         <ModelVariables/></fmiModelDescription>";
     let md = ModelDescription::parse(bare).unwrap();
     assert_eq!(md.default_experiment, None);
@@ -94,6 +94,89 @@ fn malformed_descriptions_are_refused_naming_what_is_wrong() {
             ONE_LINE.replacen(from, to, 1)
         };
         assert_ne!(xml, ONE_LINE, "{from:?} is not in the sample");
+        let e = ModelDescription::parse(&xml).expect_err(want);
+        assert!(e.contains(want), "{e:?} does not contain {want:?}");
+    }
+}
+
+/// An FMI 3.0 description in a layout unlike a generator's: the same facts as an FMI 2.0 one,
+/// with the variable's attributes on its type element, `time` as the independent variable.
+const FMI3: &str = "<?xml version='1.0'?><fmiModelDescription fmiVersion='3.0' \
+    modelName='m' instantiationToken='{tok}'><CoSimulation modelIdentifier='m' \
+    canGetAndSetFMUState='true' canSerializeFMUState='1'/><ModelVariables>\
+    <Float64 name='time' valueReference='9' causality='independent'/>\
+    <Float64 causality='input' name='x' valueReference='3' start='0.5' unit='m' min='-5' max='5'/>\
+    <Boolean name='on' valueReference='0' causality='parameter' variability='fixed' start='true'/>\
+    <Int32 name='k' valueReference='1' causality='output'/></ModelVariables>\
+    <ModelStructure><Output valueReference='1'/></ModelStructure></fmiModelDescription>";
+
+#[test]
+fn fmi3_descriptions_read_into_the_same_facts() {
+    let md = ModelDescription::parse(FMI3).unwrap();
+    assert_eq!(md.fmi_version, FmiVersion::V3);
+    assert_eq!(
+        (md.guid.as_str(), md.model_identifier.as_str()),
+        ("{tok}", "m")
+    );
+    assert!(md.can_get_and_set_fmu_state && md.can_serialize_fmu_state);
+    assert!(!md.can_interpolate_inputs);
+    let names: Vec<&str> = md.vars.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(names, ["time", "x", "on", "k"]);
+    assert_eq!(md.vars[0].causality, "independent");
+    let x = &md.vars[1];
+    assert_eq!(
+        (x.vr, x.ty, x.start, x.unit.as_deref()),
+        (3, Ty::Real, Some(0.5), Some("m"))
+    );
+    assert_eq!(
+        (x.min, x.max, x.variability.as_str()),
+        (Some(-5.0), Some(5.0), "continuous")
+    );
+    let on = &md.vars[2];
+    assert_eq!(
+        (on.ty, on.start, on.variability.as_str()),
+        (Ty::Boolean, Some(1.0), "fixed")
+    );
+    let k = &md.vars[3];
+    assert_eq!((k.ty, k.variability.as_str()), (Ty::Integer, "discrete"));
+    assert_eq!(
+        ModelDescription::parse(ONE_LINE).unwrap().fmi_version,
+        FmiVersion::V2
+    );
+}
+
+#[test]
+fn fmi3_variables_the_master_cannot_drive_are_refused_naming_them() {
+    let cases = [
+        (
+            "<Int32 name='k' valueReference='1' causality='output'/>",
+            "<UInt8 name='k' valueReference='1' causality='output'/>",
+            "<UInt8> variable \"k\": this master drives only",
+        ),
+        (
+            "<Int32 name='k' valueReference='1' causality='output'/>",
+            "<Int32 name='k' valueReference='1' causality='output'><Dimension start='3'/></Int32>",
+            "<Int32> variable \"k\": an array variable (<Dimension>)",
+        ),
+        (
+            "start='0.5'",
+            "start='half'",
+            "<Float64> variable \"x\": <Float64 start=\"half\">: not a number",
+        ),
+        (
+            "instantiationToken='{tok}'",
+            "",
+            "<fmiModelDescription> has no attribute instantiationToken",
+        ),
+        (
+            "fmiVersion='3.0'",
+            "fmiVersion='4.0'",
+            "fmiVersion=\"4.0\">: this reader reads FMI 2.0 and 3.0",
+        ),
+    ];
+    for (from, to, want) in cases {
+        let xml = FMI3.replace(from, to);
+        assert_ne!(xml, FMI3, "{from:?} is not in the sample");
         let e = ModelDescription::parse(&xml).expect_err(want);
         assert!(e.contains(want), "{e:?} does not contain {want:?}");
     }
