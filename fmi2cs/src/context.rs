@@ -2,13 +2,17 @@
 //!
 //! A [`Model`](crate::Model) is plain Rust and gets only its values; a model that is itself a
 //! master of other FMUs (crash.fmu) needs three things more of its instance: the
-//! `fmuResourceLocation` given to `fmi2Instantiate` (where its inner FMUs are), the master's
-//! logger (to pass its inner FMUs' messages on), and a place that lives exactly as long as the
-//! instance (for what it loaded: dropped at `fmi2FreeInstance`). While an `fmi2*` call of an
-//! instance runs, the functions here answer for that instance; outside one they answer `None`.
+//! `fmuResourceLocation` given to `fmi2Instantiate` (or the `resourcePath` given to
+//! `fmi3InstantiateCoSimulation`: where its inner FMUs are), the master's logger (to pass its
+//! inner FMUs' messages on), and a place that lives exactly as long as the instance (for what it
+//! loaded: dropped at `fmi2FreeInstance`/`fmi3FreeInstance`). While an `fmi2*` or `fmi3*` call
+//! of an instance runs, the functions here answer for that instance; outside one they answer
+//! `None`.
 //!
 //! Setting the context costs a few word copies per call and allocates nothing.
 
+use crate::fmi3::types::{fmi3LogMessageCallback, fmi3Status};
+use crate::instance::Edition;
 use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 use std::any::Any;
 use std::cell::Cell;
@@ -19,16 +23,43 @@ use std::sync::Mutex;
 /// What an instance keeps for its model, dropped with the instance.
 pub type Slot = Mutex<Option<Box<dyn Any + Send>>>;
 
+/// Where an instance's messages go: the logger of the edition it was instantiated through.
+#[derive(Clone, Copy)]
+pub enum Sink {
+    /// `fmi2CallbackFunctions.logger` (printf-like, given the instance name).
+    Fmi2(fmi2CallbackLogger),
+    /// The `logMessage` of `fmi3InstantiateCoSimulation` (a plain string; `#` is its escape).
+    Fmi3(fmi3LogMessageCallback),
+}
+
+impl Sink {
+    /// The FMI edition the instance was instantiated through.
+    pub fn edition(self) -> Edition {
+        match self {
+            Sink::Fmi2(_) => Edition::Fmi2,
+            Sink::Fmi3(_) => Edition::Fmi3,
+        }
+    }
+
+    /// Whether a logger was given.
+    pub fn is_some(self) -> bool {
+        match self {
+            Sink::Fmi2(l) => l.is_some(),
+            Sink::Fmi3(l) => l.is_some(),
+        }
+    }
+}
+
 /// The calling instance: copies of its logger, name and categories, pointers to its resource
 /// location and slot (both owned by the instance, alive for the call).
 #[derive(Clone, Copy)]
 pub(crate) struct Context {
     pub(crate) id: usize,
     pub(crate) name: *const c_char,
-    pub(crate) logger: fmi2CallbackLogger,
+    pub(crate) logger: Sink,
     pub(crate) env: fmi2ComponentEnvironment,
     pub(crate) categories: [bool; 4],
-    /// NULL when `fmi2Instantiate` got none.
+    /// NULL when `fmi2Instantiate` (or `fmi3InstantiateCoSimulation`) got none.
     pub(crate) resource_location: *const c_char,
     pub(crate) stop_time: Option<f64>,
     pub(crate) slot: *const Slot,
@@ -61,7 +92,13 @@ pub fn instance_id() -> Option<usize> {
     current().map(|c| c.id)
 }
 
-/// The `fmuResourceLocation` the calling instance was instantiated with (a URI, as given).
+/// The FMI edition the calling instance was instantiated through.
+pub fn edition() -> Option<Edition> {
+    current().map(|c| c.logger.edition())
+}
+
+/// The `fmuResourceLocation` the calling instance was instantiated with (a URI, as given), or
+/// for an FMI 3.0 instance its `resourcePath` (a file system path, as given).
 pub fn resource_location() -> Option<String> {
     let c = current()?;
     if c.resource_location.is_null() {
@@ -75,7 +112,8 @@ pub fn resource_location() -> Option<String> {
     )
 }
 
-/// The stop time the calling instance was given in `fmi2SetupExperiment`, if any.
+/// The stop time the calling instance was given in `fmi2SetupExperiment` (or
+/// `fmi3EnterInitializationMode`), if any.
 pub fn stop_time() -> Option<f64> {
     current().and_then(|c| c.stop_time)
 }
@@ -91,10 +129,10 @@ pub fn with_slot<R>(f: impl FnOnce(&mut Option<Box<dyn Any + Send>>) -> R) -> Op
 }
 
 /// Sends a message to a master's logger in one of the [`crate::instance::LOG_CATEGORIES`]
-/// (by index), if the logger exists and the category is on; `%` is escaped (the logger is
-/// printf-like).
+/// (by index), if the logger exists and the category is on. For FMI 2.0 `%` is escaped (the
+/// logger is printf-like); for FMI 3.0 `#` is (the standard's escape of value references).
 pub(crate) fn log_to(
-    logger: fmi2CallbackLogger,
+    logger: Sink,
     env: fmi2ComponentEnvironment,
     name: *const c_char,
     categories: &[bool; 4],
@@ -102,15 +140,25 @@ pub(crate) fn log_to(
     category: usize,
     message: &str,
 ) {
-    let Some(logger) = logger else { return };
-    if !categories[category] {
+    if !logger.is_some() || !categories[category] {
         return;
     }
     let cat = CString::new(crate::instance::LOG_CATEGORIES[category].0).unwrap_or_default();
-    let msg = CString::new(message.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
-    // SAFETY: the logger was given by the master for this purpose; all strings are valid and
-    // NUL-terminated for the duration of the call.
-    unsafe { logger(env, name, status, cat.as_ptr(), msg.as_ptr()) };
+    let message = message.replace('\0', " ");
+    match logger {
+        Sink::Fmi2(Some(logger)) => {
+            let msg = CString::new(message.replace('%', "%%")).unwrap_or_default();
+            // SAFETY: the logger was given by the master for this purpose; all strings are
+            // valid and NUL-terminated for the duration of the call.
+            unsafe { logger(env, name, status, cat.as_ptr(), msg.as_ptr()) };
+        }
+        Sink::Fmi3(Some(logger)) => {
+            let msg = CString::new(message.replace('#', "##")).unwrap_or_default();
+            // SAFETY: as above; the FMI 3 logger takes no instance name and no format.
+            unsafe { logger(env, fmi3Status::from(status), cat.as_ptr(), msg.as_ptr()) };
+        }
+        _ => {}
+    }
 }
 
 fn log(status: fmi2Status, category: usize, message: &str) -> bool {

@@ -222,11 +222,11 @@ pub fn value_reference(table: &[Variable], name: &str) -> Option<crate::ValueRef
 }
 
 /// The checks every model's own tests run (one call each): its table is well formed for a
-/// modelDescription, every start value lies in its declared range, and the model initializes
+/// modelDescription of either edition, every start value lies in its declared range, and the model initializes
 /// from its start values (so the defaults also pass the checks between parameters).
 pub fn self_check<M: crate::Model>() -> Result<(), String> {
     let table = M::variables();
-    crate::xml::check_table(table)?;
+    crate::fmi3::xml::check_table(table)?;
     for v in table {
         if let Some(start) = v.start {
             v.check_range(start)

@@ -1,10 +1,13 @@
-//! [`export_fmu!`](crate::export_fmu): the `#[no_mangle]` `fmi2*` symbols of one model.
+//! [`export_fmu!`](crate::export_fmu): the `#[no_mangle]` `fmi2*` and `fmi3*` symbols of one
+//! model.
 //!
 //! Each exported function forwards to its generic counterpart in [`crate::ffi`] with the model
 //! type filled in (and, for the typed get/set/status calls, the call's name, type and value
 //! conversion); the checks and the work are all there.
 
-/// Exports every FMI 2.0 Co-Simulation function for `$model` with `#[no_mangle]`.
+/// Exports every FMI 2.0 Co-Simulation function for `$model` with `#[no_mangle]`, and every
+/// function of FMI 3.0 (`fmi3Functions.h`, see [`crate::fmi3`]): one library serves both
+/// editions.
 ///
 /// Invoke it once, in the cdylib crate of the model, behind a cargo feature, so that crates
 /// linking several models as rlibs do not get duplicate symbols.
@@ -186,18 +189,18 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                ffi::get_fmu_state::<M>(c, s)
+                ffi::get_fmu_state::<M>(c, s, $crate::instance::Edition::Fmi2)
             }
             #[no_mangle]
             pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
-                ffi::set_fmu_state::<M>(c, s)
+                ffi::set_fmu_state::<M>(c, s, $crate::instance::Edition::Fmi2)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeFMUstate(
                 c: fmi2Component,
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                ffi::free_fmu_state::<M>(c, s)
+                ffi::free_fmu_state::<M>(c, s, $crate::instance::Edition::Fmi2)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
@@ -205,7 +208,7 @@ macro_rules! export_fmu {
                 s: fmi2FMUstate,
                 size: *mut usize,
             ) -> fmi2Status {
-                ffi::serialized_fmu_state_size::<M>(c, s, size)
+                ffi::serialized_fmu_state_size::<M>(c, s, size, $crate::instance::Edition::Fmi2)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
@@ -214,7 +217,13 @@ macro_rules! export_fmu {
                 b: *mut fmi2Byte,
                 size: usize,
             ) -> fmi2Status {
-                ffi::serialize_fmu_state::<M>(c, s, b, size)
+                ffi::serialize_fmu_state::<M>(
+                    c,
+                    s,
+                    b as *mut u8,
+                    size,
+                    $crate::instance::Edition::Fmi2,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
@@ -223,7 +232,13 @@ macro_rules! export_fmu {
                 size: usize,
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                ffi::deserialize_fmu_state::<M>(c, b, size, s)
+                ffi::deserialize_fmu_state::<M>(
+                    c,
+                    b as *const u8,
+                    size,
+                    s,
+                    $crate::instance::Edition::Fmi2,
+                )
             }
             #[no_mangle]
             pub extern "C" fn fmi2GetDirectionalDerivative(
@@ -341,5 +356,6 @@ macro_rules! export_fmu {
                 )
             }
         };
+        $crate::__export_fmi3!($model);
     };
 }

@@ -5,7 +5,9 @@
 //! nonzero count), catches any panic (the instance becomes Fatal and the call returns
 //! `fmi2Fatal`), and leaves the rest to [`Instance`].
 
-use crate::instance::{allowed, deserialize_state, serialize_state, Instance, Snapshot, State};
+use crate::instance::{
+    allowed, deserialize_state, serialize_state, Edition, Instance, Snapshot, State,
+};
 use crate::types::*;
 use crate::vars::VarType;
 use crate::{Model, ValueRef};
@@ -29,12 +31,12 @@ pub use values::*;
 
 /// Addresses of live instances and FMU states, so that a NULL, foreign, or already freed pointer
 /// is refused instead of dereferenced.
-struct Registry {
-    instances: RwLock<HashSet<usize>>,
-    states: Mutex<HashSet<usize>>,
+pub(crate) struct Registry {
+    pub(crate) instances: RwLock<HashSet<usize>>,
+    pub(crate) states: Mutex<HashSet<usize>>,
 }
 
-fn registry() -> &'static Registry {
+pub(crate) fn registry() -> &'static Registry {
     static R: OnceLock<Registry> = OnceLock::new();
     R.get_or_init(|| Registry {
         instances: RwLock::new(HashSet::new()),
@@ -78,17 +80,42 @@ fn with_instance<M: Model>(
     call: &str,
     f: impl FnOnce(&mut Instance<M>) -> fmi2Status,
 ) -> fmi2Status {
+    with_instance_in(c, Edition::Fmi2, call, f)
+}
+
+/// [`with_instance`] for a call of `edition`: an instance instantiated through the other
+/// edition's functions is refused (with a logged reason), since its state machine and values
+/// are that edition's.
+pub(crate) fn with_instance_in<M: Model>(
+    c: fmi2Component,
+    edition: Edition,
+    call: &str,
+    f: impl FnOnce(&mut Instance<M>) -> fmi2Status,
+) -> fmi2Status {
     if !is_live(c) {
         return fmi2Status::fmi2Error;
     }
-    // SAFETY: `c` is registered, so it points to a live `Instance<M>` created by `instantiate`;
-    // the standard forbids concurrent calls on one instance.
+    // SAFETY: `c` is registered, so it points to a live `Instance<M>` created by `instantiate`
+    // (or `fmi3::ffi::instantiate_co_simulation`); the standard forbids concurrent calls on one
+    // instance.
     let inst = unsafe { &mut *(c as *mut Instance<M>) };
     if inst.state() == State::Fatal {
+        let free = inst.call_name("fmi2FreeInstance", "fmi3FreeInstance");
         let _ = catch_unwind(AssertUnwindSafe(|| {
-            inst.log_fatal(&format!("{call}: refused, the instance is in state Fatal (only fmi2FreeInstance is possible)"))
+            inst.log_fatal(&format!(
+                "{call}: refused, the instance is in state Fatal (only {free} is possible)"
+            ))
         }));
         return fmi2Status::fmi2Fatal;
+    }
+    if inst.edition() != edition {
+        let made_by = inst.call_name("fmi2Instantiate", "fmi3InstantiateCoSimulation");
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            inst.error(&format!(
+                "{call}: refused, the instance was made by {made_by}; call the functions of that edition"
+            ))
+        }));
+        return fmi2Status::fmi2Error;
     }
     let _context = crate::context::enter(inst.context(c as usize));
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
@@ -110,7 +137,7 @@ fn with_instance<M: Model>(
     }
 }
 
-fn status(r: Result<(), fmi2Status>) -> fmi2Status {
+pub(crate) fn status(r: Result<(), fmi2Status>) -> fmi2Status {
     match r {
         Ok(()) => fmi2Status::fmi2OK,
         Err(s) => s,
@@ -118,7 +145,7 @@ fn status(r: Result<(), fmi2Status>) -> fmi2Status {
 }
 
 /// A slice from a C array; NULL with a nonzero count is refused with a message.
-unsafe fn slice<'a, T>(
+pub(crate) unsafe fn slice<'a, T>(
     inst: &Instance<impl Model>,
     call: &str,
     what: &str,
@@ -134,7 +161,7 @@ unsafe fn slice<'a, T>(
     }
 }
 
-unsafe fn slice_mut<'a, T>(
+pub(crate) unsafe fn slice_mut<'a, T>(
     inst: &Instance<impl Model>,
     call: &str,
     what: &str,
@@ -150,7 +177,7 @@ unsafe fn slice_mut<'a, T>(
     }
 }
 
-unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
+pub(crate) unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
     if p.is_null() {
         None
     } else {

@@ -3,12 +3,19 @@
 //! The C functions in [`crate::ffi`] check pointers and turn arrays into slices; everything else
 //! (states, value references, ranges, time, logging) is decided here.
 //!
+//! The same instance serves the FMI 3.0 edition ([`crate::fmi3`]): an instance remembers the
+//! [`Edition`] it was instantiated through, which names its calls and states in messages and
+//! decides where its messages go. The FMI 3.0 Co-Simulation states without events are the
+//! FMI 2.0 ones under other names ([`State::name_in`]).
+//!
 //! A refused call (wrong state, unknown value reference, NaN, a constant, a parameter after
 //! initialization, a bad time) changes nothing, logs why and returns `fmi2Error`: the instance
 //! stays in its state and a master may go on. A failure inside the model during `fmi2DoStep`
 //! moves the instance to the Error state, from which only reads, `fmi2SetFMUstate`, `fmi2Reset`
 //! and `fmi2FreeInstance` are accepted. A panic moves it to Fatal.
 
+use crate::context::Sink;
+use crate::fmi3::types::fmi3LogMessageCallback;
 use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 
 use crate::{Io, Model};
@@ -18,7 +25,7 @@ use std::ffi::CString;
 mod lifecycle;
 mod serialized;
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;
 mod values;
 
 pub use serialized::{check_snapshot, deserialize_state, serialize_state};
@@ -35,7 +42,38 @@ pub enum State {
     Fatal,
 }
 
+/// The FMI edition an instance was instantiated through (`fmi2Instantiate` or
+/// `fmi3InstantiateCoSimulation`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Edition {
+    Fmi2,
+    Fmi3,
+}
+
+impl Edition {
+    /// The name of a call in this edition: `fmi2` or `fmi3` before `base` (`"DoStep"`).
+    /// Static, so that naming a call costs nothing when nothing is logged.
+    pub const fn pick(self, fmi2: &'static str, fmi3: &'static str) -> &'static str {
+        match self {
+            Edition::Fmi2 => fmi2,
+            Edition::Fmi3 => fmi3,
+        }
+    }
+}
+
 impl State {
+    /// The state's name in `edition`: FMI 3.0 calls StepComplete StepMode, and an instance whose
+    /// model failed (Error) is in Terminated, as the FMI 3.0 standard says of an `fmi3Error`.
+    pub fn name_in(self, edition: Edition) -> &'static str {
+        match (edition, self) {
+            (Edition::Fmi3, State::StepComplete) => "StepMode",
+            (Edition::Fmi3, State::StepFailed) => "StepDiscarded",
+            (Edition::Fmi3, State::Error) => "Terminated (after an error)",
+            _ => self.name(),
+        }
+    }
+
+    /// The state's FMI 2.0 name.
     pub fn name(self) -> &'static str {
         match self {
             State::Instantiated => "Instantiated",
@@ -154,7 +192,7 @@ pub(crate) fn panic_hook(value: Option<&str>, name: &str) -> Option<String> {
 /// An FMU instance.
 pub struct Instance<M: Model> {
     name: CString,
-    logger: fmi2CallbackLogger,
+    logger: Sink,
     env: fmi2ComponentEnvironment,
     categories: [bool; 4],
     pub(crate) snap: Snapshot<M>,
@@ -178,6 +216,26 @@ impl<M: Model> Instance<M> {
     pub fn new(
         name: &str,
         logger: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        logging_on: bool,
+    ) -> Self {
+        Self::with_sink(name, Sink::Fmi2(logger), env, logging_on)
+    }
+
+    /// A new instance of the FMI 3.0 edition (`fmi3InstantiateCoSimulation`), logging through
+    /// its `logMessage` callback.
+    pub fn new_fmi3(
+        name: &str,
+        log_message: fmi3LogMessageCallback,
+        env: fmi2ComponentEnvironment,
+        logging_on: bool,
+    ) -> Self {
+        Self::with_sink(name, Sink::Fmi3(log_message), env, logging_on)
+    }
+
+    fn with_sink(
+        name: &str,
+        logger: Sink,
         env: fmi2ComponentEnvironment,
         logging_on: bool,
     ) -> Self {
@@ -235,6 +293,22 @@ impl<M: Model> Instance<M> {
 
     pub fn state(&self) -> State {
         self.snap.state
+    }
+
+    /// The edition the instance was instantiated through.
+    pub fn edition(&self) -> Edition {
+        self.logger.edition()
+    }
+
+    /// The name of a call in the instance's edition ([`Edition::pick`]).
+    #[inline]
+    pub fn call_name(&self, fmi2: &'static str, fmi3: &'static str) -> &'static str {
+        self.edition().pick(fmi2, fmi3)
+    }
+
+    /// The name of the current state in the instance's edition.
+    pub fn state_name(&self) -> &'static str {
+        self.snap.state.name_in(self.edition())
     }
 
     pub fn time(&self) -> f64 {
@@ -306,7 +380,7 @@ impl<M: Model> Instance<M> {
         } else {
             Err(self.error(&format!(
                 "illegal call sequence: {call} in state {}",
-                self.snap.state.name()
+                self.state_name()
             )))
         }
     }

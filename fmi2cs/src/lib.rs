@@ -15,6 +15,7 @@ extern crate self as fmi2cs;
 pub mod context;
 pub mod declare;
 pub mod ffi;
+pub mod fmi3;
 pub mod instance;
 pub mod types;
 pub mod vars;

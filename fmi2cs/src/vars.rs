@@ -78,6 +78,16 @@ pub enum VarType {
 }
 
 impl VarType {
+    /// The type's name in an edition: FMI 3.0 calls them Float64, Int32 and Boolean.
+    pub const fn name_in(self, edition: crate::instance::Edition) -> &'static str {
+        match (edition, self) {
+            (crate::instance::Edition::Fmi3, VarType::Real) => "Float64",
+            (crate::instance::Edition::Fmi3, VarType::Integer) => "Int32",
+            _ => self.as_str(),
+        }
+    }
+
+    /// The type's FMI 2.0 name.
     pub const fn as_str(self) -> &'static str {
         match self {
             VarType::Real => "Real",

@@ -36,7 +36,7 @@ pub fn unit_exponents(unit: &str) -> Option<[i32; 4]> {
     UNITS.iter().find(|(n, _)| *n == unit).map(|(_, e)| *e)
 }
 
-fn escape(s: &str) -> String {
+pub(crate) fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
@@ -89,7 +89,7 @@ fn co_simulation(x: &mut String, info: &ModelInfo) {
 
 /// `UnitDefinitions`: every unit the variables use, once, sorted, with its base-unit exponents
 /// (nothing when no variable has a unit).
-fn unit_definitions(x: &mut String, vars: &[Variable]) {
+pub(crate) fn unit_definitions(x: &mut String, vars: &[Variable]) {
     let mut used: Vec<&str> = vars.iter().filter_map(|v| v.unit).collect();
     used.sort_unstable();
     used.dedup();
@@ -116,7 +116,7 @@ fn unit_definitions(x: &mut String, vars: &[Variable]) {
 }
 
 /// `LogCategories`: the layer's [`LOG_CATEGORIES`].
-fn log_categories(x: &mut String) {
+pub(crate) fn log_categories(x: &mut String) {
     let _ = writeln!(x, "  <LogCategories>");
     for (name, desc) in LOG_CATEGORIES {
         let _ = writeln!(
@@ -129,7 +129,7 @@ fn log_categories(x: &mut String) {
 }
 
 /// `DefaultExperiment`: start, stop and communication step.
-fn default_experiment(x: &mut String, info: &ModelInfo) {
+pub(crate) fn default_experiment(x: &mut String, info: &ModelInfo) {
     let _ = writeln!(
         x,
         r#"  <DefaultExperiment startTime="{}" stopTime="{}" stepSize="{}"/>"#,
@@ -223,7 +223,7 @@ pub fn fnv128(text: &str) -> String {
 }
 
 /// 128-bit FNV-1a, written as a GUID.
-fn hash_guid(text: &str) -> String {
+pub(crate) fn hash_guid(text: &str) -> String {
     let s = fnv128(text);
     format!(
         "{{{}-{}-{}-{}-{}}}",
@@ -241,22 +241,36 @@ fn hash_guid(text: &str) -> String {
 /// the shared library's statics would be reported as a definite leak once a master unloads the
 /// FMU (dlclose), since nothing could free it.
 pub fn guid_of<M: Model>() -> &'static str {
-    const GUID_LEN: usize = 38; // "{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}"
-    static SLOTS: [OnceLock<(&'static str, [u8; GUID_LEN])>; 16] = [const { OnceLock::new() }; 16];
+    static SLOTS: HashSlots = [const { OnceLock::new() }; 16];
     let info = M::info();
-    let compute = || {
-        let g = hash_guid(&body(info, M::variables(), ""));
-        let mut text = [0u8; GUID_LEN];
-        text.copy_from_slice(g.as_bytes());
-        (info.model_identifier, text)
-    };
-    for slot in &SLOTS {
-        let (id, text) = slot.get_or_init(compute);
-        if *id == info.model_identifier {
+    cached_hash(&SLOTS, info.model_identifier, || {
+        hash_guid(&body(info, M::variables(), ""))
+    })
+}
+
+const GUID_LEN: usize = 38; // "{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}"
+
+/// Static slots for one hash per model of a binary (see [`guid_of`]).
+pub(crate) type HashSlots = [OnceLock<(&'static str, [u8; GUID_LEN])>; 16];
+
+/// The hash of model `id` in `slots`, computed by `compute` (a GUID-shaped text) on first use.
+pub(crate) fn cached_hash(
+    slots: &'static HashSlots,
+    id: &'static str,
+    compute: impl Fn() -> String,
+) -> &'static str {
+    for slot in slots {
+        let (slot_id, text) = slot.get_or_init(|| {
+            let g = compute();
+            let mut text = [0u8; GUID_LEN];
+            text.copy_from_slice(g.as_bytes());
+            (id, text)
+        });
+        if *slot_id == id {
             return std::str::from_utf8(text).expect("a GUID is ASCII");
         }
     }
-    panic!("more than {} models in one binary", SLOTS.len())
+    panic!("more than {} models in one binary", slots.len())
 }
 
 /// The complete modelDescription.xml of a model.

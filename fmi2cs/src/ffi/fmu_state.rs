@@ -1,9 +1,10 @@
 //! FMU states: get, set, free, serialize, deserialize (each state a registered pointer), and
-//! directional derivatives (not provided).
+//! directional derivatives (not provided). Each function serves both editions: `edition` names
+//! the call in messages and ties a serialized state to the edition's GUID or token.
 
 use super::*;
 
-fn register_state<M: Model>(snap: Snapshot<M>) -> fmi2FMUstate {
+pub(crate) fn register_state<M: Model>(snap: Snapshot<M>) -> fmi2FMUstate {
     let p = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
     registry()
         .states
@@ -13,7 +14,7 @@ fn register_state<M: Model>(snap: Snapshot<M>) -> fmi2FMUstate {
     p
 }
 
-fn state_is_live(s: fmi2FMUstate) -> bool {
+pub(crate) fn state_is_live(s: fmi2FMUstate) -> bool {
     !s.is_null()
         && registry()
             .states
@@ -24,10 +25,15 @@ fn state_is_live(s: fmi2FMUstate) -> bool {
 
 /// # Safety
 /// `state` must be NULL or point to writable storage for one pointer.
-pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance::<M>(c, "fmi2GetFMUstate", |inst| {
+pub unsafe fn get_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+    edition: Edition,
+) -> fmi2Status {
+    let call = edition.pick("fmi2GetFMUstate", "fmi3GetFMUState");
+    with_instance_in::<M>(c, edition, call, |inst| {
         if state.is_null() {
-            return inst.error("fmi2GetFMUstate: FMUstate pointer is NULL");
+            return inst.error(&format!("{call}: FMUstate pointer is NULL"));
         }
         let snap = match inst.get_fmu_state() {
             Ok(s) => s,
@@ -36,9 +42,9 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
         let existing = *state;
         if !existing.is_null() {
             if !state_is_live(existing) {
-                return inst.error(
-                    "fmi2GetFMUstate: *FMUstate is neither NULL nor a live FMU state of this FMU",
-                );
+                return inst.error(&format!(
+                    "{call}: *FMUstate is neither NULL nor a live FMU state of this FMU"
+                ));
             }
             // Overwrite the state in place, as the standard allows.
             *(existing as *mut Snapshot<M>) = snap;
@@ -49,12 +55,17 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
     })
 }
 
-pub fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SetFMUstate", |inst| {
+pub fn set_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    edition: Edition,
+) -> fmi2Status {
+    let call = edition.pick("fmi2SetFMUstate", "fmi3SetFMUState");
+    with_instance_in::<M>(c, edition, call, |inst| {
         if !state_is_live(state) {
-            return inst.error(
-                "fmi2SetFMUstate: FMUstate is NULL, freed, or not an FMU state of this FMU",
-            );
+            return inst.error(&format!(
+                "{call}: FMUstate is NULL, freed, or not an FMU state of this FMU"
+            ));
         }
         // SAFETY: registered, so it is a live Box<Snapshot<M>>.
         let snap = unsafe { &*(state as *const Snapshot<M>) };
@@ -64,9 +75,14 @@ pub fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Sta
 
 /// # Safety
 /// `state` must be NULL or point to a pointer.
-pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance::<M>(c, "fmi2FreeFMUstate", |inst| {
-        if let Err(e) = inst.check_state("fmi2FreeFMUstate", allowed::FREE_FMU_STATE) {
+pub unsafe fn free_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+    edition: Edition,
+) -> fmi2Status {
+    let call = edition.pick("fmi2FreeFMUstate", "fmi3FreeFMUState");
+    with_instance_in::<M>(c, edition, call, |inst| {
+        if let Err(e) = inst.check_state(call, allowed::FREE_FMU_STATE) {
             return e;
         }
         if state.is_null() || (*state).is_null() {
@@ -85,8 +101,9 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
             })
             .unwrap_or(false);
         if !removed {
-            return inst
-                .error("fmi2FreeFMUstate: FMUstate is not a live FMU state (already freed?)");
+            return inst.error(&format!(
+                "{call}: FMUstate is not a live FMU state (already freed?)"
+            ));
         }
         drop(Box::from_raw(p as *mut Snapshot<M>));
         *state = std::ptr::null_mut();
@@ -106,13 +123,15 @@ fn state_bytes<M: Model>(
         )));
     }
     // SAFETY: registered, so it is a live Box<Snapshot<M>>.
-    let bytes = serialize_state(unsafe { &*(state as *const Snapshot<M>) });
+    let edition = inst.edition();
+    let bytes = serialize_state(unsafe { &*(state as *const Snapshot<M>) }, edition);
     // JSON has no NaN or infinity (serde_json writes them as `null`), so a state holding one
     // (e.g. taken in Error after the model diverged) would serialize into a buffer that
     // fmi2DeSerializeFMUstate cannot read. Refuse it here instead of handing out such a buffer.
-    if let Err(e) = deserialize_state::<M>(&bytes) {
+    if let Err(e) = deserialize_state::<M>(&bytes, edition) {
         return Err(inst.error(&format!(
-            "{call}: this FMU state cannot be serialized: it holds a value that is not a finite number (NaN or infinite, e.g. after a failed step) ({e}); fmi2GetFMUstate/fmi2SetFMUstate work for it"
+            "{call}: this FMU state cannot be serialized: it holds a value that is not a finite number (NaN or infinite, e.g. after a failed step) ({e}); {} work for it",
+            edition.pick("fmi2GetFMUstate/fmi2SetFMUstate", "fmi3GetFMUState/fmi3SetFMUState")
         )));
     }
     Ok(bytes)
@@ -124,9 +143,10 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     c: fmi2Component,
     state: fmi2FMUstate,
     size: *mut usize,
+    edition: Edition,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SerializedFMUstateSize", |inst| {
-        let call = "fmi2SerializedFMUstateSize";
+    let call = edition.pick("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize");
+    with_instance_in::<M>(c, edition, call, |inst| {
         if size.is_null() {
             return inst.error(&format!("{call}: size pointer is NULL"));
         }
@@ -145,11 +165,12 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
 pub unsafe fn serialize_fmu_state<M: Model>(
     c: fmi2Component,
     state: fmi2FMUstate,
-    bytes: *mut fmi2Byte,
+    bytes: *mut u8,
     size: usize,
+    edition: Edition,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SerializeFMUstate", |inst| {
-        let call = "fmi2SerializeFMUstate";
+    let call = edition.pick("fmi2SerializeFMUstate", "fmi3SerializeFMUState");
+    with_instance_in::<M>(c, edition, call, |inst| {
         let b = match state_bytes(inst, call, state) {
             Ok(b) => b,
             Err(e) => return e,
@@ -160,7 +181,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
                 b.len()
             ));
         }
-        let out = match slice_mut(inst, call, "serializedState", bytes as *mut u8, b.len()) {
+        let out = match slice_mut(inst, call, "serializedState", bytes, b.len()) {
             Ok(s) => s,
             Err(e) => return e,
         };
@@ -173,23 +194,24 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 /// `bytes` must point to `size` readable bytes; `state` must be writable.
 pub unsafe fn deserialize_fmu_state<M: Model>(
     c: fmi2Component,
-    bytes: *const fmi2Byte,
+    bytes: *const u8,
     size: usize,
     state: *mut fmi2FMUstate,
+    edition: Edition,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2DeSerializeFMUstate", |inst| {
-        let call = "fmi2DeSerializeFMUstate";
+    let call = edition.pick("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState");
+    with_instance_in::<M>(c, edition, call, |inst| {
         if let Err(e) = inst.check_state(call, allowed::SERIALIZE) {
             return e;
         }
         if state.is_null() {
             return inst.error(&format!("{call}: FMUstate pointer is NULL"));
         }
-        let data = match slice(inst, call, "serializedState", bytes as *const u8, size) {
+        let data = match slice(inst, call, "serializedState", bytes, size) {
             Ok(s) => s,
             Err(e) => return e,
         };
-        match deserialize_state::<M>(data) {
+        match deserialize_state::<M>(data, edition) {
             Ok(snap) => {
                 *state = register_state(snap);
                 fmi2Status::fmi2OK

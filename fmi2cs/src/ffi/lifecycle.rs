@@ -58,15 +58,20 @@ pub unsafe fn instantiate<M: Model>(
         inst.set_resource_location(c_str(resource_location));
         inst.panic_in =
             crate::instance::panic_hook(std::env::var("FMI2CS_TEST_PANIC").ok().as_deref(), name);
-        let ptr = Box::into_raw(inst) as fmi2Component;
-        registry()
-            .instances
-            .write()
-            .expect("registry")
-            .insert(ptr as usize);
-        ptr
+        register_instance(inst)
     }));
     result.unwrap_or(std::ptr::null_mut())
+}
+
+/// Hands out a new instance as a registered pointer (of either edition).
+pub(crate) fn register_instance<M: Model>(inst: Box<Instance<M>>) -> fmi2Component {
+    let ptr = Box::into_raw(inst) as fmi2Component;
+    registry()
+        .instances
+        .write()
+        .expect("registry")
+        .insert(ptr as usize);
+    ptr
 }
 
 /// `fmi2FreeInstance`. Accepted in every state (also Fatal, so that memory is released);

@@ -9,7 +9,8 @@ impl<M: Model> Instance<M> {
     // ---- debug logging -----------------------------------------------------------------------
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> CallResult {
-        self.check_state("fmi2SetDebugLogging", allowed::SET_DEBUG_LOGGING)?;
+        let call = self.call_name("fmi2SetDebugLogging", "fmi3SetDebugLogging");
+        self.check_state(call, allowed::SET_DEBUG_LOGGING)?;
         if categories.is_empty() {
             self.categories = [on; 4];
             return Ok(());
@@ -21,7 +22,7 @@ impl<M: Model> Instance<M> {
                 None => {
                     let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
                     return Err(self.error(&format!(
-                        "fmi2SetDebugLogging: unknown log category \"{c}\" (known: {})",
+                        "{call}: unknown log category \"{c}\" (known: {})",
                         known.join(", ")
                     )));
                 }
@@ -42,23 +43,31 @@ impl<M: Model> Instance<M> {
         stop: Option<f64>,
     ) -> CallResult {
         self.check_state("fmi2SetupExperiment", allowed::SETUP_EXPERIMENT)?;
+        self.set_experiment("fmi2SetupExperiment", tolerance, start, stop)
+    }
+
+    /// Checks and keeps the experiment's tolerance, start and stop time (of
+    /// `fmi2SetupExperiment` or `fmi3EnterInitializationMode`, named `call`).
+    pub(crate) fn set_experiment(
+        &mut self,
+        call: &str,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> CallResult {
         if !start.is_finite() {
-            return Err(self.error(&format!(
-                "fmi2SetupExperiment: startTime = {start} is not finite"
-            )));
+            return Err(self.error(&format!("{call}: startTime = {start} is not finite")));
         }
         if let Some(stop) = stop {
             if !stop.is_finite() || stop < start {
                 return Err(self.error(&format!(
-                    "fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = {start}"
+                    "{call}: stopTime = {stop} must be finite and >= startTime = {start}"
                 )));
             }
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
-                return Err(self.error(&format!(
-                    "fmi2SetupExperiment: tolerance = {tol} must be > 0"
-                )));
+                return Err(self.error(&format!("{call}: tolerance = {tol} must be > 0")));
             }
         }
         self.snap.start_time = start;
@@ -68,7 +77,8 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn enter_initialization_mode(&mut self) -> CallResult {
-        self.check_state("fmi2EnterInitializationMode", allowed::ENTER_INIT)?;
+        let call = self.call_name("fmi2EnterInitializationMode", "fmi3EnterInitializationMode");
+        self.check_state(call, allowed::ENTER_INIT)?;
         self.snap.state = State::InitializationMode;
         Ok(())
     }
@@ -87,9 +97,10 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> CallResult {
-        self.check_state("fmi2ExitInitializationMode", allowed::EXIT_INIT)?;
-        self.maybe_panic("fmi2ExitInitializationMode");
-        let model = self.build_model("fmi2ExitInitializationMode")?;
+        let call = self.call_name("fmi2ExitInitializationMode", "fmi3ExitInitializationMode");
+        self.check_state(call, allowed::EXIT_INIT)?;
+        self.maybe_panic(call);
+        let model = self.build_model(call)?;
         model.outputs(&mut self.snap.io);
         self.snap.model = Some(model);
         self.snap.state = State::StepComplete;
@@ -97,13 +108,15 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn terminate(&mut self) -> CallResult {
-        self.check_state("fmi2Terminate", allowed::TERMINATE)?;
+        let call = self.call_name("fmi2Terminate", "fmi3Terminate");
+        self.check_state(call, allowed::TERMINATE)?;
         self.snap.state = State::Terminated;
         Ok(())
     }
 
     pub fn reset(&mut self) -> CallResult {
-        self.check_state("fmi2Reset", allowed::RESET)?;
+        let call = self.call_name("fmi2Reset", "fmi3Reset");
+        self.check_state(call, allowed::RESET)?;
         self.snap = Self::fresh();
         Ok(())
     }
@@ -111,7 +124,7 @@ impl<M: Model> Instance<M> {
     // ---- stepping ----------------------------------------------------------------------------
 
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
-        let call = "fmi2DoStep";
+        let call = self.call_name("fmi2DoStep", "fmi3DoStep");
         self.check_state(call, allowed::DO_STEP)?;
         if self.tracing() {
             self.trace(&format!(
@@ -133,8 +146,9 @@ impl<M: Model> Instance<M> {
         if let Some(stop) = self.snap.stop_time {
             if t + h > stop + tol {
                 return Err(self.error(&format!(
-                    "{call}: step to {} would pass stopTime = {stop} set in fmi2SetupExperiment",
-                    t + h
+                    "{call}: step to {} would pass stopTime = {stop} set in {}",
+                    t + h,
+                    self.call_name("fmi2SetupExperiment", "fmi3EnterInitializationMode")
                 )));
             }
         }
@@ -157,14 +171,16 @@ impl<M: Model> Instance<M> {
     // ---- FMU state -----------------------------------------------------------------------------
 
     pub fn get_fmu_state(&self) -> CallResult<Snapshot<M>> {
-        self.check_state("fmi2GetFMUstate", allowed::GET_FMU_STATE)?;
+        let call = self.call_name("fmi2GetFMUstate", "fmi3GetFMUState");
+        self.check_state(call, allowed::GET_FMU_STATE)?;
         Ok(self.snap.clone())
     }
 
     pub fn set_fmu_state(&mut self, snap: &Snapshot<M>) -> CallResult {
-        self.check_state("fmi2SetFMUstate", allowed::SET_FMU_STATE)?;
-        if let Err(e) = check_snapshot(snap) {
-            return Err(self.error(&format!("fmi2SetFMUstate: {e}")));
+        let call = self.call_name("fmi2SetFMUstate", "fmi3SetFMUState");
+        self.check_state(call, allowed::SET_FMU_STATE)?;
+        if let Err(e) = check_snapshot(snap, self.edition()) {
+            return Err(self.error(&format!("{call}: {e}")));
         }
         self.snap = snap.clone();
         Ok(())

@@ -81,7 +81,7 @@ struct Vars {
 /// `y(t0) = gain * u(t0)`, then `y' = gain * u`; a step that would take |y| above 1000 m
 /// fails (and changes nothing).
 #[derive(Clone, Debug, Serialize, Deserialize)]
-struct TestModel {
+pub(crate) struct TestModel {
     gain: f64,
     y: f64,
 }
@@ -784,8 +784,8 @@ fn bits(xs: &[f64]) -> Vec<u64> {
 fn a_serialized_fmu_state_round_trips() {
     let mut inst = running();
     let snap = inst.get_fmu_state().unwrap();
-    let bytes = serialize_state(&snap);
-    let back = deserialize_state::<TestModel>(&bytes).unwrap();
+    let bytes = serialize_state(&snap, Edition::Fmi2);
+    let back = deserialize_state::<TestModel>(&bytes, Edition::Fmi2).unwrap();
     assert_eq!(
         serde_json::to_string(&back).unwrap(),
         serde_json::to_string(&snap).unwrap()
@@ -799,13 +799,14 @@ fn a_serialized_fmu_state_round_trips() {
 #[test]
 fn a_corrupted_serialized_fmu_state_is_refused() {
     let snap = running().get_fmu_state().unwrap();
-    let bytes = serialize_state(&snap);
+    let bytes = serialize_state(&snap, Edition::Fmi2);
     let text = String::from_utf8(bytes.clone()).unwrap();
     let edited = |from: &str, to: &str| {
         assert!(text.contains(from), "{from} not in {text}");
-        deserialize_state::<TestModel>(text.replacen(from, to, 1).as_bytes()).unwrap_err()
+        deserialize_state::<TestModel>(text.replacen(from, to, 1).as_bytes(), Edition::Fmi2)
+            .unwrap_err()
     };
-    let e = deserialize_state::<TestModel>(&bytes[..bytes.len() - 1]).unwrap_err();
+    let e = deserialize_state::<TestModel>(&bytes[..bytes.len() - 1], Edition::Fmi2).unwrap_err();
     assert!(
         e.starts_with("not a serialized FMU state of this FMU"),
         "{e}"
@@ -828,7 +829,7 @@ fn a_corrupted_serialized_fmu_state_is_refused() {
             let mut b = bytes.clone();
             b[i] ^= 1 << bit;
             assert!(
-                deserialize_state::<TestModel>(&b).is_err(),
+                deserialize_state::<TestModel>(&b, Edition::Fmi2).is_err(),
                 "bit {bit} of byte {i} flipped was accepted"
             );
         }
@@ -836,12 +837,14 @@ fn a_corrupted_serialized_fmu_state_is_refused() {
     // A consistent buffer (right checksum) with a model that fails its own check.
     let mut bad = snap.clone();
     bad.model.as_mut().unwrap().gain = 20.0;
-    let e = deserialize_state::<TestModel>(&serialize_state(&bad)).unwrap_err();
+    let e = deserialize_state::<TestModel>(&serialize_state(&bad, Edition::Fmi2), Edition::Fmi2)
+        .unwrap_err();
     assert_eq!(e, "restored gain = 20 is outside [0, 10]");
     // A value that JSON cannot hold (NaN is written as null) does not come back as a number.
     let mut nan = snap.clone();
     nan.io.set_real(vr("u"), f64::NAN);
-    let e = deserialize_state::<TestModel>(&serialize_state(&nan)).unwrap_err();
+    let e = deserialize_state::<TestModel>(&serialize_state(&nan, Edition::Fmi2), Edition::Fmi2)
+        .unwrap_err();
     assert!(
         e.starts_with("not a serialized FMU state of this FMU"),
         "{e}"

@@ -1,25 +1,39 @@
 //! Getting and setting values: value-reference, type, causality, NaN and range checks.
 
-use super::{allowed, CallResult, Instance, State};
+use super::{allowed, CallResult, Edition, Instance, State};
 use crate::vars::{Causality, VarType, Variable};
 use crate::{Model, ValueRef};
 
 impl<M: Model> Instance<M> {
     // ---- get and set -------------------------------------------------------------------------
 
-    fn variable(&self, call: &str, vr: ValueRef, ty: VarType) -> CallResult<&'static Variable> {
+    /// The variable behind `vr`, of type `ty`. An FMI 3.0 instance also has the independent
+    /// variable `time`, at the value reference after the table's ([`crate::fmi3::TIME`]).
+    pub(crate) fn variable(
+        &self,
+        call: &str,
+        vr: ValueRef,
+        ty: VarType,
+    ) -> CallResult<&'static Variable> {
         let table = M::variables();
-        match table.get(vr as usize) {
+        let time = (self.edition() == Edition::Fmi3 && vr as usize == table.len())
+            .then_some(&crate::fmi3::TIME);
+        let ed = self.edition();
+        match table.get(vr as usize).or(time) {
             Some(v) if v.ty == ty => Ok(v),
             Some(v) => Err(self.error(&format!(
                 "{call}: value reference {vr} is {} of type {}, not {}",
                 v.name,
-                v.ty.as_str(),
-                ty.as_str()
+                v.ty.name_in(ed),
+                ty.name_in(ed)
             ))),
             None => Err(self.error(&format!(
-                "{call}: unknown value reference {vr} (this FMU has 0..{})",
-                table.len().saturating_sub(1)
+                "{call}: unknown value reference {vr} (this FMU has 0..{}{})",
+                table.len().saturating_sub(1),
+                match self.edition() {
+                    super::Edition::Fmi2 => String::new(),
+                    super::Edition::Fmi3 => format!(" and {} for time", table.len()),
+                }
             ))),
         }
     }
@@ -53,8 +67,15 @@ impl<M: Model> Instance<M> {
         if reads_calculated {
             self.refresh_initial_outputs(call)?;
         }
+        let n = M::variables().len();
         for (i, &vr) in vrs.iter().enumerate() {
-            put(i, self.snap.io.raw(vr as usize));
+            // Only an FMI 3.0 instance got past `variable` with the value reference of time.
+            let value = if vr as usize == n {
+                self.snap.time
+            } else {
+                self.snap.io.raw(vr as usize)
+            };
+            put(i, value);
         }
         Ok(())
     }
@@ -70,9 +91,10 @@ impl<M: Model> Instance<M> {
                 let why = match (var.causality, var.variability) {
                     (_, crate::Variability::Constant) => "it is a constant".to_string(),
                     (Causality::Parameter, _) => format!(
-                        "it is a {} parameter and the instance is in state {} (set parameters before fmi2ExitInitializationMode)",
+                        "it is a {} parameter and the instance is in state {} (set parameters before {})",
                         var.variability.as_str(),
-                        self.snap.state.name()
+                        self.state_name(),
+                        self.call_name("fmi2ExitInitializationMode", "fmi3ExitInitializationMode")
                     ),
                     (c, _) => format!("its causality is {}", c.as_str()),
                 };
