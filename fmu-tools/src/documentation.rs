@@ -15,6 +15,7 @@
 //! `cargo run -p fmu-<id> --example <id>-artefacts -- --documentation DIR` writes
 //! `DIR/index.html` (build.sh does, for every FMU it packages).
 
+use fmi2cs::instance::Edition;
 use fmi2cs::{Causality, Model};
 use pulldown_cmark::{CowStr, Event, HeadingLevel, Options, Parser, Tag, TagEnd};
 use std::fmt::Write;
@@ -162,8 +163,8 @@ nav ul{columns:2}";
 /// ending and the systems it runs on.
 fn platform_fact(platform: &str, id: &str) -> String {
     let (file, runs_on) = match platform {
-        "linux64" => (format!("{id}.so"), "Linux x86-64, GLIBC 2.17 or later"),
-        "win64" => (
+        "linux64" | "x86_64-linux" => (format!("{id}.so"), "Linux x86-64, GLIBC 2.17 or later"),
+        "win64" | "x86_64-windows" => (
             format!("{id}.dll"),
             "Windows x86-64, Windows 10 or later (imports only Windows system DLLs)",
         ),
@@ -184,6 +185,11 @@ fn platform_fact(platform: &str, id: &str) -> String {
 /// folders of `dir/../binaries/` that hold the library, sorted; `linux64` alone where there is
 /// no such folder (the page written outside an FMU).
 pub fn staged_platforms(dir: &Path, id: &str) -> Vec<String> {
+    staged_platforms_in(dir, id, Edition::Fmi2)
+}
+
+/// [`staged_platforms`] of an FMU of `edition` (FMI 3.0 names the Linux folder `x86_64-linux`).
+pub fn staged_platforms_in(dir: &Path, id: &str, edition: Edition) -> Vec<String> {
     let binaries = dir.join("..").join("binaries");
     let mut found: Vec<String> = std::fs::read_dir(&binaries)
         .into_iter()
@@ -198,7 +204,7 @@ pub fn staged_platforms(dir: &Path, id: &str) -> Vec<String> {
         .collect();
     found.sort();
     if found.is_empty() {
-        found.push("linux64".into());
+        found.push(edition.pick("linux64", "x86_64-linux").into());
     }
     found
 }
@@ -212,6 +218,55 @@ pub fn index_html<M: Model>(root: &Path) -> Result<String, String> {
 /// The whole `index.html` of model `M` in the workspace at `root`, for an FMU whose `binaries/`
 /// holds `platforms` (`linux64`, `win64`).
 pub fn index_html_for<M: Model>(root: &Path, platforms: &[String]) -> Result<String, String> {
+    index_html_in::<M>(root, platforms, Edition::Fmi2)
+}
+
+/// The facts of the modelDescription of `M` in `edition` that differ between the editions:
+/// what the page lists after the platforms (the GUID, or the instantiationToken and the
+/// independent variable), and the last fact (what the FMU does with its inputs).
+fn edition_facts<M: Model>(edition: Edition) -> (String, String) {
+    let info = M::info();
+    match edition {
+        Edition::Fmi2 => (
+            format!(
+                "<dt>GUID</dt><dd><code>{}</code></dd>\n",
+                escape(fmi2cs::guid::<M>())
+            ),
+            format!(
+                "<dt>canInterpolateInputs</dt><dd>{}</dd>\n",
+                if info.can_interpolate_inputs {
+                    "true: Real inputs take first-order derivatives (fmi2SetRealInputDerivatives)"
+                } else {
+                    "false"
+                }
+            ),
+        ),
+        Edition::Fmi3 => (
+            format!(
+                "<dt>instantiationToken</dt><dd><code>{}</code></dd>\n\
+                 <dt>Independent variable</dt><dd><code>time</code> (s), value reference {}</dd>\n",
+                escape(fmi2cs::fmi3::instantiation_token::<M>()),
+                fmi2cs::fmi3::time_vr::<M>()
+            ),
+            format!(
+                "<dt>Inputs</dt><dd>{}</dd>\n",
+                if info.can_interpolate_inputs {
+                    "held over each communication step: FMI 3.0 Co-Simulation sets no input derivatives (the FMI 2.0 edition takes first-order ones)"
+                } else {
+                    "held over each communication step"
+                }
+            ),
+        ),
+    }
+}
+
+/// The whole `index.html` of model `M` in the workspace at `root`, for the FMU of `edition`
+/// whose `binaries/` holds `platforms`.
+pub fn index_html_in<M: Model>(
+    root: &Path,
+    platforms: &[String],
+    edition: Edition,
+) -> Result<String, String> {
     let info = M::info();
     let id = info.model_identifier;
     let read = |p: &Path| std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()));
@@ -253,32 +308,30 @@ pub fn index_html_for<M: Model>(root: &Path, platforms: &[String]) -> Result<Str
     );
 
     // Facts of the modelDescription.
+    let (ids, inputs) = edition_facts::<M>(edition);
     let _ = write!(
         s,
         "<h2 id=\"facts\">Facts</h2>\n<dl>\n\
-         <dt>FMI</dt><dd>2.0 Co-Simulation, modelIdentifier <code>{}</code></dd>\n\
+         <dt>FMI</dt><dd>{} Co-Simulation, modelIdentifier <code>{}</code></dd>\n\
          <dt>Platforms</dt><dd>{}</dd>\n\
-         <dt>GUID</dt><dd><code>{}</code></dd>\n\
+         {}\
          <dt>Version</dt><dd>{}</dd>\n<dt>Author</dt><dd>{}</dd>\n\
          <dt>Default experiment</dt><dd>start {} s, stop {} s, communication step {} s</dd>\n\
-         <dt>canInterpolateInputs</dt><dd>{}</dd>\n</dl>\n",
+         {}</dl>\n",
+        edition.pick("2.0", "3.0"),
         escape(id),
         platforms
             .iter()
             .map(|p| platform_fact(p, id))
             .collect::<Vec<_>>()
             .join("; "),
-        escape(fmi2cs::guid::<M>()),
+        ids,
         escape(info.version),
         escape(info.author),
         fmi2cs::xml::num(info.default_start),
         fmi2cs::xml::num(info.default_stop),
         fmi2cs::xml::num(info.default_step),
-        if info.can_interpolate_inputs {
-            "true: Real inputs take first-order derivatives (fmi2SetRealInputDerivatives)"
-        } else {
-            "false"
-        }
+        inputs,
     );
 
     // The contract.
@@ -364,7 +417,8 @@ pub fn index_html_for<M: Model>(root: &Path, platforms: &[String]) -> Result<Str
 }
 
 /// With the arguments `--documentation DIR`, writes `DIR/index.html` of `M` and returns true
-/// (exits with status 2 and a message on an error); false when not asked.
+/// (exits with status 2 and a message on an error); false when not asked. With `--fmi3` as
+/// well, the page is the FMI 3.0 edition's.
 pub fn main_if_asked<M: Model>(root: &Path) -> bool {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let Some(i) = args.iter().position(|a| a == "--documentation") else {
@@ -377,9 +431,15 @@ pub fn main_if_asked<M: Model>(root: &Path) -> bool {
     let dir = args
         .get(i + 1)
         .unwrap_or_else(|| fail("--documentation needs a folder".into()));
-    let html = index_html_for::<M>(
+    let edition = if args.iter().any(|a| a == "--fmi3") {
+        Edition::Fmi3
+    } else {
+        Edition::Fmi2
+    };
+    let html = index_html_in::<M>(
         root,
-        &staged_platforms(Path::new(dir), M::info().model_identifier),
+        &staged_platforms_in(Path::new(dir), M::info().model_identifier, edition),
+        edition,
     )
     .unwrap_or_else(|e| fail(e));
     let path = Path::new(dir).join("index.html");

@@ -1,7 +1,8 @@
 //! Generated files of the project's FMUs, from their variable tables, and the tools around them.
 //!
 //! Each FMU crate `fmu-<id>/` generates its own files with a one-line
-//! `examples/<id>-artefacts.rs` ([`generator!`]): `fmu-<id>/modelDescription.xml`,
+//! `examples/<id>-artefacts.rs` ([`generator!`]): `fmu-<id>/modelDescription.xml` (FMI 2.0),
+//! `fmu-<id>/fmi3/modelDescription.xml` (the FMI 3.0 edition, from the same table),
 //! `fmu-<id>/variables.md` (a Markdown table of its variables, which the README links to).
 //! `cargo run -p fmu-<id> --example <id>-artefacts` writes them, `-- --check`
 //! only checks them, and `cargo test` runs the check. `cargo run -p fmu-tools --bin
@@ -129,14 +130,18 @@ pub fn workspace_of<M: Model>(manifest_dir: &str) -> Result<PathBuf, String> {
 }
 
 /// The generated files of the model `M`, paths relative to the workspace root: its crate's
-/// `modelDescription.xml` and `variables.md` (the README links to the latter, it does not
-/// repeat it).
+/// `modelDescription.xml` (FMI 2.0), `fmi3/modelDescription.xml` (FMI 3.0) and `variables.md`
+/// (the README links to the latter, it does not repeat it).
 pub fn artefacts_of<M: Model>() -> Vec<Artefact> {
     let id = M::info().model_identifier;
     vec![
         Artefact {
             path: format!("fmu-{id}/modelDescription.xml"),
             content: fmi2cs::xml::model_description::<M>(),
+        },
+        Artefact {
+            path: format!("fmu-{id}/fmi3/modelDescription.xml"),
+            content: fmi2cs::fmi3::xml::model_description::<M>(),
         },
         Artefact {
             path: format!("fmu-{id}/variables.md"),
@@ -216,8 +221,9 @@ pub fn assert_not_stale(root: &Path, artefacts: &[Artefact]) {
 
 /// The whole of an FMU crate's `examples/<id>-artefacts.rs`:
 /// `fmu_tools::generator!(my_fmu::MyFmu);` gives a `main` that writes (or with `-- --check`
-/// checks) the FMU's generated files (or with `-- --documentation DIR` writes its
-/// `DIR/index.html`), a test that its documentation page names every variable, and a test
+/// checks) the FMU's generated files (or with `-- --documentation DIR [--fmi3]` writes its
+/// `DIR/index.html`, of the FMI 2.0 or 3.0 edition), a test that its documentation page names
+/// every variable, and a test
 /// that they are not stale (with `test = true` on
 /// the example in Cargo.toml, `cargo test` runs it).
 #[macro_export]
