@@ -2,13 +2,14 @@
 # The project's entry point. Installs what is missing (idempotently), builds, packages, tests.
 #
 #   ./build.sh          install prerequisites, build the FMUs in release mode (GLIBC 2.17),
-#                       package dist/*.fmu, validate each with fmpy, write the cross-check
+#                       package dist/*.fmu and their FMI 3.0 editions dist/fmi3/*.fmu,
+#                       validate each with fmpy, write the cross-check
 #                       references dist/<id>_ref.csv, ... and build the wheel dist/crashsim_fmpy-*.whl
 #   ./build.sh test     all of the above, then every test: cargo fmt/clippy/test and the fmpy tests
 #   ./build.sh run      only what the paper's study needs (the three FMUs, dist/crash.ssp, the
 #                       master), then the study: results/*.csv, summary.json, summary.md and
-#                       the figures in results/figures/ (no crash.fmu, fixtures, references or
-#                       wheel, which the tests and the package need)
+#                       the figures in results/figures/ (no crash.fmu, FMI 3.0 editions,
+#                       fixtures, references or wheel, which the tests and the package need)
 set -euo pipefail
 cd "$(dirname "$0")"
 ROOT=$(pwd)
@@ -266,6 +267,38 @@ package() {
     done
 }
 
+# stage_fmi3 ID: target/fmu-stage/fmi3/ID, the FMI 3.0 edition of FMU ID: the same library as
+# the FMI 2.0 edition (it exports both the fmi2* and the fmi3* functions) in FMI 3.0's platform
+# folders, binaries/x86_64-linux/ID.so and binaries/x86_64-windows/ID.dll (where built:
+# WIN_DLLS), the FMI 3.0 modelDescription.xml (fmu-ID/fmi3/, generated from the same variable
+# table), and documentation/ of that edition.
+stage_fmi3() {
+    local id=$1 stage="target/fmu-stage/fmi3/$1"
+    rm -rf "$stage"
+    mkdir -p "$stage/binaries/x86_64-linux" "$stage/documentation"
+    cp "fmu-$id/fmi3/modelDescription.xml" "$stage/modelDescription.xml"
+    cp "target/fmu/$ZIG_TRIPLE/release/lib$id.so" "$stage/binaries/x86_64-linux/$id.so"
+    if [[ -n ${WIN_DLLS[$id]:-} ]]; then
+        mkdir -p "$stage/binaries/x86_64-windows"
+        cp "${WIN_DLLS[$id]}" "$stage/binaries/x86_64-windows/$id.dll"
+    fi
+    cp "fmu-$id/variables.md" "$stage/documentation/variables.md"
+    "target/fmu/$ZIG_TRIPLE/release/examples/$id-artefacts" \
+        --documentation "$stage/documentation" --fmi3 >/dev/null
+    cat LICENSE LICENSE-MIT > "$stage/documentation/LICENSE.txt"
+}
+
+# dist/fmi3/ID.fmu, the FMI 3.0 edition of each FMU of fmus.txt (not for `./build.sh run`: the
+# study runs the FMI 2.0 editions).
+package_fmi3() {
+    mkdir -p dist/fmi3
+    for id in "${FMUS[@]}"; do
+        stage_fmi3 "$id"
+        zip_folder "target/fmu-stage/fmi3/$id" "$ROOT/dist/fmi3/$id.fmu"
+        echo "packaged dist/fmi3/$id.fmu"
+    done
+}
+
 package_ssp() {
     # dist/crash.ssp: the SSD, its parameter sets and the study's three FMUs under resources/.
     "$PY" - "$ROOT" <<'PYEOF'
@@ -368,6 +401,9 @@ validate() {
     for id in "${SYSTEMS[@]}"; do
         "$VENV/bin/fmpy" validate "dist/$id.fmu"
     done
+    for id in "${FMUS[@]}"; do
+        "$VENV/bin/fmpy" validate "dist/fmi3/$id.fmu"
+    done
     log "SSP schema validation (fmpy.ssp.ssd.read_ssd)"
     "$PY" -c "from fmpy.ssp.ssd import read_ssd; s = read_ssd('dist/crash.ssp'); print('dist/crash.ssp:', len(s.system.elements), 'components,', len(s.system.connections), 'connections')"
 }
@@ -438,6 +474,7 @@ build
 package
 package_ssp
 if [[ $MODE != run ]]; then
+    package_fmi3
     for id in "${SYSTEMS[@]}"; do package_system "$id"; done
     package_fixtures
 fi
