@@ -48,6 +48,17 @@ DIST = ROOT / "dist"
 fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal = 0, 1, 2, 3, 4
 STATUS_NAMES = {0: "fmi2OK", 1: "fmi2Warning", 2: "fmi2Discard", 3: "fmi2Error", 4: "fmi2Fatal"}
 
+def fmi3_functions() -> set[str]:
+    """Every function of the standard's fmi3Functions.h (the copy FMPy ships): what each library
+    of the project exports beside its 34 fmi2* functions."""
+    import re
+
+    header = Path(fmpy.__file__).parent / "c-code" / "fmi3Functions.h"
+    names = set(re.findall(r"^FMI3_Export fmi3\w+TYPE\s+(fmi3\w+);", header.read_text(), re.M))
+    assert len(names) == 75, sorted(names)
+    return names
+
+
 def require_fmu(path) -> Path:
     """The FMU's path; fails the test (does not skip) when it has not been built."""
     import pytest

@@ -36,7 +36,8 @@ def listed_fmus() -> list[str]:
 
 
 def fmu_files() -> list[Path]:
-    files = sorted(DIST.glob("*.fmu")) + sorted(DIST.glob("fixtures/*.fmu"))
+    files = (sorted(DIST.glob("*.fmu")) + sorted(DIST.glob("fmi3/*.fmu"))
+             + sorted(DIST.glob("fixtures/*.fmu")))
     assert files, f"no .fmu in {DIST}: run ./build.sh"
     return files
 

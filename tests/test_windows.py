@@ -28,7 +28,7 @@ from pathlib import Path, PureWindowsPath
 import fmpy
 import pytest
 
-from fmi_helpers import bits, extracted, require_fmu
+from fmi_helpers import bits, extracted, fmi3_functions, require_fmu
 from test_abs_fmu import omegas
 from test_occupant_fmu import MOTION, half_sine_pulse
 
@@ -146,10 +146,12 @@ def elf_exports(so: Path) -> set[str]:
     return {ln.split()[-1] for ln in out.splitlines() if len(ln.split()) == 3}
 
 
-#: What a library may export besides the 34 fmi2* functions, on both platforms: crash.fmu's
+#: What a library may export besides the 34 fmi2* functions and the 75 functions of
+#: fmi3Functions.h (every library serves both editions), on both platforms: crash.fmu's
 #: runtime links the engine's fmi-sys, which defines the logger trampoline that its C logger
 #: calls as `#[no_mangle] extern "C" fn callback_log`, and rustc exports every #[no_mangle]
-#: function of a cdylib's crates. The FMI functions' names are all fmi2*, so it clashes with none.
+#: function of a cdylib's crates. The FMI functions' names are all fmi2* or fmi3*, so it clashes
+#: with none.
 EXTRA_EXPORTS = {"crash": {"callback_log"}}
 
 
@@ -160,7 +162,10 @@ def test_dll_exports_the_fmi_functions_and_imports_only_system_dlls(unpacked, fm
     so_exports = elf_exports(d / "binaries" / "linux64" / f"{fmu_id}.so")
     fmi2 = {e for e in so_exports if e.startswith("fmi2")}
     assert len(fmi2) == 34, sorted(fmi2)
-    assert so_exports - fmi2 == EXTRA_EXPORTS.get(fmu_id, set()), sorted(so_exports - fmi2)
+    fmi3 = {e for e in so_exports if e.startswith("fmi3")}
+    assert fmi3 == fmi3_functions(), sorted(fmi3 ^ fmi3_functions())
+    fmi = fmi2 | fmi3
+    assert so_exports - fmi == EXTRA_EXPORTS.get(fmu_id, set()), sorted(so_exports - fmi)
     assert exports == so_exports, (f"only in the DLL: {sorted(exports - so_exports)}; "
                                    f"only in the .so: {sorted(so_exports - exports)}")
     foreign = sorted(i for i in imports if i not in SYSTEM_DLLS and not API_SET.match(i))
