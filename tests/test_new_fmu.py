@@ -1,6 +1,7 @@
 """Adding an FMU takes one step: in a clone of the repository (so what is committed is tested),
 ``cargo run -p fmu-tools --bin new-fmu -- probe`` and ``./build.sh`` give a ``dist/probe.fmu``
-that passes ``fmpy validate``, its crate's tests and the conformance suite, and ``git status``
+and its FMI 3.0 edition ``dist/fmi3/probe.fmu``
+that pass ``fmpy validate``, its crate's tests and the conformance suite, and ``git status``
 shows nothing changed outside ``fmu-probe/`` but one line of ``fmus.txt`` and ``Cargo.lock``.
 
 Cost: about 3 to 5 minutes on two busy cores (the longest test after the valgrind run) and
@@ -18,6 +19,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+import zipfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -53,6 +55,7 @@ def check_new_fmu_in_a_clone(repo: Path) -> None:
     out = run(["cargo", "run", "--release", "-q", "-p", "fmu-tools", "--bin", "new-fmu", "--", "probe"], repo, env)
     assert 'created fmu-probe/ and added "probe" to fmus.txt' in out, out
     assert (repo / "fmu-probe" / "modelDescription.xml").is_file()
+    assert 'fmiVersion="3.0"' in (repo / "fmu-probe" / "fmi3" / "modelDescription.xml").read_text()
     assert not (ROOT / "fmu-probe").exists() and "probe" not in (ROOT / "fmus.txt").read_text()
     # A second time: refused, nothing written.
     proc = subprocess.run(["cargo", "run", "--release", "-q", "-p", "fmu-tools", "--bin", "new-fmu", "--", "probe"],
@@ -64,6 +67,12 @@ def check_new_fmu_in_a_clone(repo: Path) -> None:
     assert fmu.is_file()
     out = run([str(VENV / "bin" / "fmpy"), "validate", str(fmu)], repo, env)
     assert "No problems found" in out, out
+    # Its FMI 3.0 edition, with nothing more written.
+    fmu3 = repo / "dist" / "fmi3" / "probe.fmu"
+    out = run([str(VENV / "bin" / "fmpy"), "validate", str(fmu3)], repo, env)
+    assert "No problems found" in out, out
+    with zipfile.ZipFile(fmu3) as z:
+        assert {"modelDescription.xml", "binaries/x86_64-linux/probe.so", "documentation/index.html"} <= set(z.namelist())
 
     # The new crate's own tests (the template's unit tests, its generated files not stale).
     out = run(["cargo", "test", "--release", "--locked", "-p", "fmu-probe"], repo, env)
