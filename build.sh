@@ -298,22 +298,26 @@ package_fmi3() {
     done
 }
 
+# package_ssp [fmi3]: dist/crash.ssp, the SSD, its parameter sets and the study's three FMUs
+# under resources/; with `fmi3`, dist/fmi3/crash.ssp, the same system of their FMI 3.0 editions
+# (dist/fmi3/<id>.fmu).
 package_ssp() {
-    # dist/crash.ssp: the SSD, its parameter sets and the study's three FMUs under resources/.
-    "$PY" - "$ROOT" <<'PYEOF'
+    local edition=${1:-}
+    "$PY" - "$ROOT" "$edition" <<'PYEOF'
 import os, sys, zipfile
-root = sys.argv[1]
-out = os.path.join(root, "dist", "crash.ssp")
+root, edition = sys.argv[1], sys.argv[2]
+dist = os.path.join(root, "dist", edition)
+out = os.path.join(dist, "crash.ssp")
 with zipfile.ZipFile(out + ".tmp", "w", zipfile.ZIP_DEFLATED) as z:
     z.write(os.path.join(root, "ssp", "SystemStructure.ssd"), "SystemStructure.ssd")
     res = os.path.join(root, "ssp", "resources")
     for f in sorted(os.listdir(res)):
         z.write(os.path.join(res, f), "resources/" + f)
     for fmu in ("abs", "vehicle", "occupant"):
-        z.write(os.path.join(root, "dist", fmu + ".fmu"), "resources/%s.fmu" % fmu)
+        z.write(os.path.join(dist, fmu + ".fmu"), "resources/%s.fmu" % fmu)
 os.replace(out + ".tmp", out)
 PYEOF
-    echo "packaged dist/crash.ssp"
+    echo "packaged dist/${edition:+$edition/}crash.ssp"
 }
 
 # package_system ID: dist/ID.fmu, an FMU of systems.txt (dist/crash.fmu: the whole system as one
@@ -356,6 +360,11 @@ for f in sorted(os.listdir(os.path.join(root, "ssp", "resources"))):
 PYEOF
     zip_folder "$stage" "$ROOT/dist/$id.fmu"
     echo "packaged dist/$id.fmu"
+    # Its FMI 3.0 edition: the same library and resources (the FMI 2.0 FMUs it runs inside).
+    stage_fmi3 "$id"
+    cp -r "$stage/resources" "target/fmu-stage/fmi3/$id/resources"
+    zip_folder "target/fmu-stage/fmi3/$id" "$ROOT/dist/fmi3/$id.fmu"
+    echo "packaged dist/fmi3/$id.fmu"
 }
 
 # package_fixture PKG ID EXAMPLE: builds the fixture crate PKG (lib ID) with its `export`
@@ -400,7 +409,7 @@ validate() {
     for id in "${SYSTEMS[@]}"; do
         "$VENV/bin/fmpy" validate "dist/$id.fmu"
     done
-    for id in "${FMUS[@]}"; do
+    for id in "${FMUS[@]}" "${SYSTEMS[@]}"; do
         "$VENV/bin/fmpy" validate "dist/fmi3/$id.fmu"
     done
     log "SSP schema validation (fmpy.ssp.ssd.read_ssd)"
@@ -474,6 +483,7 @@ package
 package_ssp
 if [[ $MODE != run ]]; then
     package_fmi3
+    package_ssp fmi3
     for id in "${SYSTEMS[@]}"; do package_system "$id"; done
     package_fixtures
 fi

@@ -49,6 +49,11 @@ def crash_fmu() -> Path:
     return require_fmu(DIST / "crash.fmu")
 
 
+#: crash.fmu's editions: FMI 2.0 (dist/crash.fmu) and FMI 3.0 (dist/fmi3/crash.fmu, the same
+#: library through its fmi3* functions, the same resources).
+EDITIONS = {"fmi2": "crash.fmu", "fmi3": "fmi3/crash.fmu"}
+
+
 def outputs_of(fmu: Path) -> list[str]:
     md = read_model_description(str(fmu))
     return [v.name for v in md.modelVariables if v.causality == "output"]
@@ -115,17 +120,21 @@ def case5_ref(tmp_path_factory):
     return study(tmp_path_factory, "case5", {"id": "case5", "title": "Case 5", **CASE5})
 
 
-def test_validation_run_is_bit_identical_to_crashsim(crash_fmu, validation_ref):
+@pytest.mark.parametrize("edition", EDITIONS)
+def test_validation_run_is_bit_identical_to_crashsim(edition, validation_ref):
+    crash_fmu = require_fmu(DIST / EDITIONS[edition])
     ref, _ = validation_ref
     t0 = time.perf_counter()
     r = simulate(crash_fmu, 0.4, 1e-3, {"controller.case": 1, "vehicle.v0": 16.1, "vehicle.barrier_distance": 0.0})
     elapsed = time.perf_counter() - t0
     n = assert_bit_identical(r, ref)
-    print(f"\nvalidation: {n} outputs x {len(r)} points bit-identical to crashsim ({elapsed:.2f} s)")
+    print(f"\nvalidation ({edition}): {n} outputs x {len(r)} points bit-identical to crashsim ({elapsed:.2f} s)")
     assert n == len(outputs_of(crash_fmu))
 
 
-def test_case5_with_the_search_in_the_fmu_is_bit_identical_to_crashsim(crash_fmu, case5_ref):
+@pytest.mark.parametrize("edition", EDITIONS)
+def test_case5_with_the_search_in_the_fmu_is_bit_identical_to_crashsim(edition, case5_ref):
+    crash_fmu = require_fmu(DIST / EDITIONS[edition])
     ref, summary = case5_ref
     t0 = time.perf_counter()
     r = simulate(crash_fmu, 1.9, 1e-3, {
@@ -137,7 +146,7 @@ def test_case5_with_the_search_in_the_fmu_is_bit_identical_to_crashsim(crash_fmu
     assert r["vehicle.v0"][0] == summary["v0_m_s"]
     assert np.all(r["vehicle.v0"] == summary["v0_m_s"])
     assert r["vehicle.barrier_distance"][0] == summary["barrier_distance_m"]
-    print(f"\ncase 5: v0 = {r['vehicle.v0'][0]!r} m/s, barrier {r['vehicle.barrier_distance'][0]!r} m; "
+    print(f"\ncase 5 ({edition}): v0 = {r['vehicle.v0'][0]!r} m/s, barrier {r['vehicle.barrier_distance'][0]!r} m; "
           f"{n} outputs x {len(r)} points bit-identical ({elapsed:.2f} s with the search)")
 
 
@@ -324,7 +333,9 @@ def read_fmi_sim_csv(path: Path) -> dict[str, np.ndarray]:
             for i, name in enumerate(header)}
 
 
-def test_fmi_sim_runs_the_validation_run_bit_identical_to_crashsim(crash_fmu, validation_ref, tmp_path):
+@pytest.mark.parametrize("edition", EDITIONS)
+def test_fmi_sim_runs_the_validation_run_bit_identical_to_crashsim(edition, validation_ref, tmp_path):
+    crash_fmu = require_fmu(DIST / EDITIONS[edition])
     exe = fmi_sim()
     ref, _ = validation_ref
     out = tmp_path / "out.csv"
@@ -343,4 +354,4 @@ def test_fmi_sim_runs_the_validation_run_bit_identical_to_crashsim(crash_fmu, va
     for name in names:
         bad = np.nonzero(got[name] != ref[name])[0]
         assert bad.size == 0, f"{name}: first difference at t = {t[bad[0]]}: {got[name][bad[0]]!r} != {ref[name][bad[0]]!r}"
-    print(f"\nfmi-sim: {len(names)} outputs x {len(t)} points bit-identical to crashsim")
+    print(f"\nfmi-sim ({edition}): {len(names)} outputs x {len(t)} points bit-identical to crashsim")

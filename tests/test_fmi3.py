@@ -89,9 +89,19 @@ def test_same_variables_and_value_references_plus_time(fmu_id):
         assert w.type == TYPES[v.type], v.name
         assert (w.unit, w.min, w.max, w.start, w.description) == (v.unit, v.min, v.max, v.start, v.description), v.name
     time = v3.pop("time")
+    n = len(md2.modelVariables)
+    assert (time.causality, time.type, time.unit, time.valueReference) == ("independent", "Float64", "s", n)
+    # A model that interpolates its inputs (canInterpolateInputs in FMI 2.0) takes each
+    # continuous Real input's first derivative through one more input der(u), after time, whose
+    # derivative attribute names u: what fmi2SetRealInputDerivatives sets in FMI 2.0.
+    interpolated = [v for v in md2.modelVariables if md2.coSimulation.canInterpolateInputs
+                    and v.causality == "input" and v.type == "Real" and v.variability == "continuous"]
+    for k, u in enumerate(interpolated):
+        d = v3.pop(f"der({u.name})")
+        assert (d.valueReference, d.causality, d.type, d.start) == (n + 1 + k, "input", "Float64", "0"), d.name
+        assert d.derivative is not None and d.derivative.name == u.name, d.name
     assert not v3, f"only in FMI 3.0: {sorted(v3)}"
-    assert (time.causality, time.type, time.unit, time.valueReference) == \
-        ("independent", "Float64", "s", len(md2.modelVariables))
+    assert (fmu_id == "occupant") == bool(interpolated)
     assert [u.variable.name for u in md3.outputs] == [u.variable.name for u in md2.outputs]
     assert [u.variable.name for u in md3.initialUnknowns] == [u.variable.name for u in md2.initialUnknowns]
     cs = md3.coSimulation
@@ -176,6 +186,29 @@ def test_controller_relay_sequence_is_bit_identical(case):
     assert_bit_identical(r2, r3, names)
     switches = np.count_nonzero(np.diff(r3["brake_applied_front"].astype(int)))
     assert (switches == 0) if case == 1 else (switches >= 8), f"case {case}: {switches} relay switches"
+
+
+def test_fmi_sim_runs_the_vehicle_editions_to_the_same_numbers(tmp_path):
+    """rust-fmi's fmi-sim, which imports FMI 2.0 and FMI 3.0 (installed by test_crash_fmu's
+    helper), runs the vehicle's validation run on both editions: the same numbers."""
+    from test_crash_fmu import fmi_sim, read_fmi_sim_csv
+    exe = fmi_sim()
+    runs = {}
+    for edition, fmu in (("fmi2", fmi2_fmu("vehicle")), ("fmi3", fmi3_fmu("vehicle"))):
+        out = tmp_path / f"{edition}.csv"
+        cmd = [str(exe), "--model", str(fmu), "-o", str(out), "co-simulation",
+               "--init-values", "v0=16.1", "--init-values", "barrier_distance=0",
+               "--step", "0.001", "-f", "0.3", "-n", "0"]
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+        assert r.returncode == 0, f"{edition}: " + r.stderr[-3000:] + r.stdout[-3000:]
+        runs[edition] = read_fmi_sim_csv(out)
+    two, three = runs["fmi2"], runs["fmi3"]
+    assert len(two["time"]) == 301
+    assert 0.5 < two["crush"].max() < 0.7, two["crush"].max()
+    for name, col in two.items():
+        assert name in three, name
+        bad = np.nonzero(col != three[name])[0]
+        assert bad.size == 0, f"{name}: first difference at row {bad[0]}: {col[bad[0]]!r} != {three[name][bad[0]]!r}"
 
 
 # ---- hostile calls through ctypes -----------------------------------------------------------------

@@ -124,16 +124,30 @@ fn key_of(io: &Io, start: f64) -> Vec<u64> {
     key
 }
 
-/// The folder of `fmuResourceLocation` (a `file:` URI, percent-encoded: [`crate::uri`]).
+/// The folder of the resources: FMI 2.0's `fmuResourceLocation` (a `file:` URI,
+/// percent-encoded: [`crate::uri`]) or FMI 3.0's `resourcePath` (an absolute path, as given).
 fn resource_folder() -> Result<PathBuf, String> {
-    let uri = fmi2cs::context::resource_location().ok_or_else(|| {
-        "no fmuResourceLocation was given to fmi2Instantiate: crash.fmu needs its resources/ folder"
-            .to_string()
+    let fmi3 = fmi2cs::context::edition() == Some(fmi2cs::instance::Edition::Fmi3);
+    let (what, call) = if fmi3 {
+        ("resourcePath", "fmi3InstantiateCoSimulation")
+    } else {
+        ("fmuResourceLocation", "fmi2Instantiate")
+    };
+    let given = fmi2cs::context::resource_location().ok_or_else(|| {
+        format!("no {what} was given to {call}: crash.fmu needs its resources/ folder")
     })?;
-    let path = crate::uri::path_of(&uri)?;
+    let path = if fmi3 {
+        let path = PathBuf::from(&given);
+        if !path.is_absolute() {
+            return Err(format!("resourcePath = {given:?} is not an absolute path"));
+        }
+        path
+    } else {
+        crate::uri::path_of(&given)?
+    };
     if !path.join("SystemStructure.ssd").is_file() {
         return Err(format!(
-            "fmuResourceLocation {uri:?}: {} holds no SystemStructure.ssd",
+            "{what} {given:?}: {} holds no SystemStructure.ssd",
             path.display()
         ));
     }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="occupant" instantiationToken="{0c0e293a-75cc-f800-6828-92ae017d21a7}" description="Three-mass occupant (lower body, middle body, head and neck) on a two-spring seat belt, driven by the vehicle motion" author="crash co-simulation FMUs project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2cs 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="occupant" instantiationToken="{a1936d45-f78e-f2e9-2e07-aefa974c3029}" description="Three-mass occupant (lower body, middle body, head and neck) on a two-spring seat belt, driven by the vehicle motion" author="crash co-simulation FMUs project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi2cs 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="occupant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
@@ -11,9 +11,11 @@
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="m/s3"><BaseUnit m="1" s="-3"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
     <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
     <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/></Unit>
+    <Unit name="rad/s3"><BaseUnit s="-3" rad="1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -78,6 +80,15 @@
     <Float64 name="cg_height" valueReference="50" description="Vehicle CG height above the road; only the level of V (paper: 0.452 m)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" max="5" start="0.452"/>
     <Float64 name="gravity" valueReference="51" description="Gravitational acceleration (project default)" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0" max="100" start="9.81"/>
     <Float64 name="internal_step" valueReference="52" description="Internal central-difference step; must also satisfy internal_step * omega_max &lt;= 1 (project default 1e-4 s: the study's peaks move by &lt; 0.001 % from 1e-5 s)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-9" max="0.01" start="0.0001"/>
+    <Float64 name="der(x)" valueReference="54" description="First time derivative of x over the coming communication step (0: x is held); fmi2SetRealInputDerivatives of order 1 in the FMI 2.0 edition" causality="input" variability="continuous" unit="m/s" start="0" derivative="0"/>
+    <Float64 name="der(v)" valueReference="55" description="First time derivative of v over the coming communication step (0: v is held); fmi2SetRealInputDerivatives of order 1 in the FMI 2.0 edition" causality="input" variability="continuous" unit="m/s2" start="0" derivative="1"/>
+    <Float64 name="der(z)" valueReference="56" description="First time derivative of z over the coming communication step (0: z is held); fmi2SetRealInputDerivatives of order 1 in the FMI 2.0 edition" causality="input" variability="continuous" unit="m/s" start="0" derivative="2"/>
+    <Float64 name="der(z_dot)" valueReference="57" description="First time derivative of z_dot over the coming communication step (0: z_dot is held); fmi2SetRealInputDerivatives of order 1 in the FMI 2.0 edition" causality="input" variability="continuous" unit="m/s2" start="0" derivative="3"/>
+    <Float64 name="der(z_ddot)" valueReference="58" description="First time derivative of z_ddot over the coming communication step (0: z_ddot is held); fmi2SetRealInputDerivatives of order 1 in the FMI 2.0 edition" causality="input" variability="continuous" unit="m/s3" start="0" derivative="4"/>
+    <Float64 name="der(theta)" valueReference="59" description="First time derivative of theta over the coming communication step (0: theta is held); fmi2SetRealInputDerivatives of order 1 in the FMI 2.0 edition" causality="input" variability="continuous" unit="rad/s" start="0" derivative="5"/>
+    <Float64 name="der(theta_dot)" valueReference="60" description="First time derivative of theta_dot over the coming communication step (0: theta_dot is held); fmi2SetRealInputDerivatives of order 1 in the FMI 2.0 edition" causality="input" variability="continuous" unit="rad/s2" start="0" derivative="6"/>
+    <Float64 name="der(theta_ddot)" valueReference="61" description="First time derivative of theta_ddot over the coming communication step (0: theta_ddot is held); fmi2SetRealInputDerivatives of order 1 in the FMI 2.0 edition" causality="input" variability="continuous" unit="rad/s3" start="0" derivative="7"/>
+    <Float64 name="der(a)" valueReference="62" description="First time derivative of a over the coming communication step (0: a is held); fmi2SetRealInputDerivatives of order 1 in the FMI 2.0 edition" causality="input" variability="continuous" unit="m/s3" start="0" derivative="8"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="9"/>

@@ -24,7 +24,10 @@ pub struct Fmu {
     pub fmi_version: FmiVersion,
     pub model_identifier: String,
     pub guid: String,
+    /// FMI 2.0's `canInterpolateInputs`; for FMI 3.0, whether it has `der(u)` inputs.
     pub can_interpolate_inputs: bool,
+    /// FMI 3.0: the value reference of each input's `der(u)` input, by the input's.
+    pub input_derivatives: HashMap<u32, u32>,
     /// `canGetAndSetFMUstate`, and the binary exports the three FMU-state calls.
     pub can_get_and_set_fmu_state: bool,
     pub vars: Vec<Var>,
@@ -177,6 +180,7 @@ impl Fmu {
             .map_err(|e| Error::new(ctx(&format!("modelDescription.xml: {e}"))))?;
         let md = ModelDescription::parse(&xml)
             .map_err(|e| Error::new(ctx(&format!("modelDescription.xml: {e}"))))?;
+        let input_derivatives = md.input_derivatives().into_iter().collect();
         let vars = md.vars;
         let by_name = vars
             .iter()
@@ -219,6 +223,7 @@ impl Fmu {
             model_identifier: md.model_identifier,
             guid: md.guid,
             can_interpolate_inputs: md.can_interpolate_inputs,
+            input_derivatives,
             // Declared, and the binary exports the three FMU-state calls.
             can_get_and_set_fmu_state: md.can_get_and_set_fmu_state && states,
             vars,

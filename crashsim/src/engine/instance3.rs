@@ -3,8 +3,9 @@
 //!
 //! The instance is made without event mode and without early return, so that `fmi3DoStep`
 //! either completes the step or fails; an FMU that asks to terminate or returns early anyway is
-//! an error that says so. FMI 3.0 Co-Simulation has no input derivatives: the engine never asks
-//! for them (its model description says `canInterpolateInputs` is false).
+//! an error that says so. FMI 3.0 Co-Simulation has no input derivatives: an FMU that takes them
+//! declares an input `der(u)` for input `u` (its `derivative` attribute names `u`), which
+//! [`Unit::set_real_input_derivatives`] sets.
 
 use super::fmu::{Binding, Fmu};
 use super::unit::Unit;
@@ -265,16 +266,28 @@ impl Unit for Instance3 {
         values!(self, fmi3SetBoolean, vrs, values, as_ptr)
     }
 
+    /// FMI 3.0 Co-Simulation has no input derivatives: an FMU that takes them declares an input
+    /// `der(u)` whose `derivative` names `u` (first order only), which this sets.
     fn set_real_input_derivatives(
         &mut self,
-        _vrs: &[u32],
-        _orders: &[i32],
-        _values: &[f64],
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
     ) -> Result<(), Error> {
-        Err(Error::new(format!(
-            "{}: an FMI 3.0 Co-Simulation FMU takes no input derivatives",
-            self.name
-        )))
+        let der: Vec<u32> = vrs
+            .iter()
+            .zip(orders)
+            .map(|(vr, &order)| match self.fmu.input_derivatives.get(vr) {
+                Some(&d) if order == 1 => Ok(d),
+                _ => Err(Error::new(format!(
+                    "{}: no input carries the derivative of order {order} of value reference {vr} \
+                     (an FMI 3.0 FMU takes first derivatives through inputs whose derivative \
+                     attribute names the input)",
+                    self.name
+                ))),
+            })
+            .collect::<Result<_, _>>()?;
+        self.set_real(&der, values)
     }
 
     fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {

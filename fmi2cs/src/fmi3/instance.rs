@@ -105,7 +105,8 @@ impl<M: Model> Instance<M> {
         let table = M::variables();
         let known = table
             .get(vr as usize)
-            .or((vr == super::time_vr::<M>()).then_some(&super::TIME));
+            .or((vr == super::time_vr::<M>()).then_some(&super::TIME))
+            .or(super::input_derivative::<M>(vr).map(|d| &d.var));
         Err(self.error(&match known {
             Some(v) => format!(
                 "{call}: value reference {vr} is {} of type {}, not {ty_name} (this FMU has no {ty_name} variables)",

@@ -20,10 +20,11 @@
 //!   takes the value reference after the last variable of the table (so every other variable
 //!   keeps its FMI 2.0 value reference), reads as the instance's time and cannot be set;
 //! - input derivatives: FMI 3.0 Co-Simulation has no `fmi2SetRealInputDerivatives`, so a model
-//!   that interpolates inputs (`canInterpolateInputs`) sees derivative 0 in this edition: each
-//!   input is held over a communication step.
+//!   that interpolates inputs (`canInterpolateInputs`) declares one more input `der(u)` for each
+//!   continuous Real input `u` ([`derivatives`]); left at its start 0, `u` is held over a step.
 
 /// `__export_fmi3!` (exported at the crate root, as every `#[macro_export]` macro).
+mod derivatives;
 mod export;
 pub mod ffi;
 pub mod instance;
@@ -35,6 +36,8 @@ mod tests;
 
 use crate::vars::{Causality, VarType, Variability, Variable};
 use crate::{Model, ValueRef};
+
+pub use derivatives::{input_derivative, input_derivatives, InputDerivative};
 
 /// The independent variable of the FMI 3.0 edition, at value reference [`time_vr`].
 pub const TIME: Variable = Variable {

@@ -480,17 +480,46 @@ fn a_run_reports_the_fmi3_step_outputs() {
 }
 
 #[test]
-fn inputs_are_held_over_a_step_in_fmi3() {
-    // The test model uses its input's derivative (canInterpolateInputs); FMI 3.0 cannot set
-    // it, so it is 0: y(h) = gain u h exactly.
+fn inputs_are_held_unless_their_derivative_input_is_set() {
+    // The test model uses its input's derivative (canInterpolateInputs). FMI 3.0 has no
+    // fmi2SetRealInputDerivatives: left at its start 0, der(u) holds u, y(h) = gain u h
+    // exactly; set, it is fmi2SetRealInputDerivatives of order 1: y(h) = gain (u + du h/2) h.
+    let d = super::input_derivatives::<M>();
+    assert_eq!(d.len(), 1);
+    assert_eq!(
+        (d[0].of, d[0].var.name, d[0].var.unit),
+        (vr("u"), "der(u)", Some("m/s"))
+    );
+    let der_u = super::time_vr::<M>() + 1;
     let c = instantiate();
     assert_eq!(enter_init(c, 0.0, None), fmi3Status::fmi3OK);
     assert_eq!(set_f64(c, "u", 1.5), fmi3Status::fmi3OK);
+    assert_eq!(get_f64_vr(c, der_u), (fmi3Status::fmi3OK, 0.0));
     assert_eq!(ffi::exit_initialization_mode::<M>(c), fmi3Status::fmi3OK);
     let y0 = get_f64(c, "y").1;
     assert_eq!(do_step(c, 0.0, 0.5).status, fmi3Status::fmi3OK);
-    assert_eq!(get_f64(c, "y").1, y0 + 2.0 * 1.5 * 0.5);
-    assert_eq!(inst(c).io().derivative(vr("u")), 0.0);
+    let y1 = get_f64(c, "y").1;
+    assert_eq!(y1, y0 + 2.0 * 1.5 * 0.5);
+    assert_eq!(
+        unsafe { super_set_f64(c, &[der_u], &[0.5], 1) },
+        fmi3Status::fmi3OK
+    );
+    assert_eq!(get_f64_vr(c, der_u), (fmi3Status::fmi3OK, 0.5));
+    assert_eq!(inst(c).io().derivative(vr("u")), 0.5);
+    assert_eq!(do_step(c, 0.5, 0.5).status, fmi3Status::fmi3OK);
+    assert_eq!(get_f64(c, "y").1, y1 + 2.0 * (1.5 + 0.5 * 0.5 * 0.5) * 0.5);
+    // Refused as any input's value: NaN, and the value after the last der(u) is unknown.
+    take_log();
+    assert_eq!(
+        unsafe { super_set_f64(c, &[der_u], &[f64::NAN], 1) },
+        fmi3Status::fmi3Error
+    );
+    assert_eq!(
+        take_log(),
+        ["fmi3SetFloat64: der(u) = NaN is not a finite number"]
+    );
+    assert_eq!(inst(c).io().derivative(vr("u")), 0.5);
+    assert_eq!(get_f64_vr(c, der_u + 1).0, fmi3Status::fmi3Error);
     ffi::free_instance::<M>(c);
 }
 
@@ -533,13 +562,15 @@ fn time_is_the_independent_variable_after_the_table() {
             "fmi3GetInt32: value reference {time} is time of type Float64, not Int32"
         )]
     );
-    assert_eq!(get_f64_vr(c, time + 1).0, fmi3Status::fmi3Error);
+    assert_eq!(get_f64_vr(c, time + 2).0, fmi3Status::fmi3Error);
     assert_eq!(
         take_log(),
         [format!(
-            "fmi3GetFloat64: unknown value reference {} (this FMU has 0..{} and {time} for time)",
+            "fmi3GetFloat64: unknown value reference {} (this FMU has 0..{}, {time} for time and {}..{} for the input derivatives)",
+            time + 2,
+            time - 1,
             time + 1,
-            time - 1
+            time + 1
         )]
     );
     ffi::free_instance::<M>(c);
@@ -621,7 +652,7 @@ fn hostile_calls_are_refused_and_change_nothing() {
     // Unknown value reference, wrong type, NaN, out of range, a fixed parameter after init.
     refused(
         unsafe { super_set_f64(c, &[99], &[1.0], 1) },
-        "fmi3SetFloat64: unknown value reference 99 (this FMU has 0..5 and 6 for time)",
+        "fmi3SetFloat64: unknown value reference 99 (this FMU has 0..5, 6 for time and 7..7 for the input derivatives)",
     );
     refused(
         unsafe { super_set_f64(c, &[vr("count")], &[1.0], 1) },
@@ -879,6 +910,9 @@ fn the_fmi3_model_description_declares_the_same_variables() {
         );
     }
     assert!(x.contains(r#"<Float64 name="time" valueReference="6" description="Simulation time (the independent variable)" causality="independent" variability="continuous" unit="s"/>"#));
+    let der = x.lines().find(|l| l.contains("der(u)")).unwrap_or_default();
+    assert!(x.contains(r#"<Float64 name="der(u)" valueReference="7" description="First time derivative of u over the coming communication step (0: u is held); fmi2SetRealInputDerivatives of order 1 in the FMI 2.0 edition" causality="input" variability="continuous" unit="m/s" start="0" derivative="2"/>"#), "{der}");
+    assert!(x.contains(r#"<Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>"#));
     assert!(x.contains(r#"<Int32 name="count" valueReference="1""#));
     assert!(x.contains(r#"<Boolean name="big" valueReference="4""#));
     assert!(x.contains(r#"<Output valueReference="3"/>"#));

@@ -7,7 +7,7 @@
 //! rest of the document, so it changes exactly when anything in this edition's interface does
 //! (and differs from the FMI 2.0 GUID).
 
-use super::TIME;
+use super::{input_derivatives, InputDerivative, TIME};
 use crate::vars::{Causality, Initial, VarType, Variable};
 use crate::xml::{
     cached_hash, default_experiment, escape, hash_guid, log_categories, num, unit_definitions,
@@ -18,7 +18,7 @@ use std::fmt::Write;
 use std::sync::OnceLock;
 
 /// The whole document (`token` empty while the token is computed).
-fn body(info: &ModelInfo, vars: &[Variable], token: &str) -> String {
+fn body(info: &ModelInfo, vars: &[Variable], ders: &[InputDerivative], token: &str) -> String {
     let mut x = String::new();
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
@@ -31,15 +31,19 @@ fn body(info: &ModelInfo, vars: &[Variable], token: &str) -> String {
         env!("CARGO_PKG_VERSION"),
     );
     co_simulation(&mut x, info);
-    let mut with_time: Vec<Variable> = vars.to_vec();
-    with_time.push(TIME);
-    unit_definitions(&mut x, &with_time);
+    let mut all: Vec<Variable> = vars.to_vec();
+    all.push(TIME);
+    all.extend(ders.iter().map(|d| d.var));
+    unit_definitions(&mut x, &all);
     log_categories(&mut x);
     default_experiment(&mut x, info);
     let _ = writeln!(x, "  <ModelVariables>");
-    variable(&mut x, vars.len(), &TIME);
+    variable(&mut x, vars.len(), &TIME, None);
     for (vr, v) in vars.iter().enumerate() {
-        variable(&mut x, vr, v);
+        variable(&mut x, vr, v, None);
+    }
+    for (k, d) in ders.iter().enumerate() {
+        variable(&mut x, vars.len() + 1 + k, &d.var, Some(d.of));
     }
     let _ = writeln!(x, "  </ModelVariables>");
     model_structure(&mut x, vars);
@@ -68,8 +72,9 @@ fn element(ty: VarType) -> &'static str {
 }
 
 /// One variable element (after a comment with its value reference): name, value reference,
-/// description, causality, variability, initial, unit, range (not for Booleans), start.
-fn variable(x: &mut String, vr: usize, v: &Variable) {
+/// description, causality, variability, initial, unit, range (not for Booleans), start, and
+/// `derivative` (the value reference it is the derivative of) for a `der(u)` input.
+fn variable(x: &mut String, vr: usize, v: &Variable, derivative_of: Option<crate::ValueRef>) {
     let _ = write!(
         x,
         r#"    <{} name="{}" valueReference="{vr}" description="{}" causality="{}" variability="{}""#,
@@ -100,6 +105,9 @@ fn variable(x: &mut String, vr: usize, v: &Variable) {
         };
         let _ = write!(x, r#" start="{s}""#);
     }
+    if let Some(of) = derivative_of {
+        let _ = write!(x, r#" derivative="{of}""#);
+    }
     let _ = writeln!(x, "/>");
 }
 
@@ -128,13 +136,18 @@ pub fn token_of<M: Model>() -> &'static str {
     static SLOTS: HashSlots = [const { OnceLock::new() }; 16];
     let info = M::info();
     cached_hash(&SLOTS, info.model_identifier, || {
-        hash_guid(&body(info, M::variables(), ""))
+        hash_guid(&body(info, M::variables(), input_derivatives::<M>(), ""))
     })
 }
 
 /// The complete FMI 3.0 modelDescription.xml of a model.
 pub fn model_description<M: Model>() -> String {
-    body(M::info(), M::variables(), token_of::<M>())
+    body(
+        M::info(),
+        M::variables(),
+        input_derivatives::<M>(),
+        token_of::<M>(),
+    )
 }
 
 /// Checks a table for what the FMI 3.0 edition needs on top of [`crate::xml::check_table`]:

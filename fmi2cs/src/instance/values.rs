@@ -8,7 +8,9 @@ impl<M: Model> Instance<M> {
     // ---- get and set -------------------------------------------------------------------------
 
     /// The variable behind `vr`, of type `ty`. An FMI 3.0 instance also has the independent
-    /// variable `time`, at the value reference after the table's ([`crate::fmi3::TIME`]).
+    /// variable `time`, at the value reference after the table's ([`crate::fmi3::TIME`]), and
+    /// after it the `der(u)` inputs of a model that interpolates its inputs
+    /// ([`crate::fmi3::input_derivatives`]).
     pub(crate) fn variable(
         &self,
         call: &str,
@@ -16,10 +18,13 @@ impl<M: Model> Instance<M> {
         ty: VarType,
     ) -> CallResult<&'static Variable> {
         let table = M::variables();
-        let time = (self.edition() == Edition::Fmi3 && vr as usize == table.len())
-            .then_some(&crate::fmi3::TIME);
+        let fmi3 = self.edition() == Edition::Fmi3;
+        let time = (fmi3 && vr as usize == table.len()).then_some(&crate::fmi3::TIME);
+        let der = fmi3
+            .then(|| crate::fmi3::input_derivative::<M>(vr).map(|d| &d.var))
+            .flatten();
         let ed = self.edition();
-        match table.get(vr as usize).or(time) {
+        match table.get(vr as usize).or(time).or(der) {
             Some(v) if v.ty == ty => Ok(v),
             Some(v) => Err(self.error(&format!(
                 "{call}: value reference {vr} is {} of type {}, not {}",
@@ -30,12 +35,25 @@ impl<M: Model> Instance<M> {
             None => Err(self.error(&format!(
                 "{call}: unknown value reference {vr} (this FMU has 0..{}{})",
                 table.len().saturating_sub(1),
-                match self.edition() {
-                    super::Edition::Fmi2 => String::new(),
-                    super::Edition::Fmi3 => format!(" and {} for time", table.len()),
+                match (self.edition(), crate::fmi3::input_derivatives::<M>().len()) {
+                    (super::Edition::Fmi2, _) => String::new(),
+                    (super::Edition::Fmi3, 0) => format!(" and {} for time", table.len()),
+                    (super::Edition::Fmi3, k) => format!(
+                        ", {} for time and {}..{} for the input derivatives",
+                        table.len(),
+                        table.len() + 1,
+                        table.len() + k
+                    ),
                 }
             ))),
         }
+    }
+
+    /// The input whose derivative the FMI 3.0 `der(u)` input at `vr` is (known to be one).
+    fn derivative_of(vr: ValueRef) -> ValueRef {
+        crate::fmi3::input_derivative::<M>(vr)
+            .expect("checked by Instance::variable")
+            .of
     }
 
     /// During initialization, outputs are calculated from the current parameters and inputs.
@@ -69,11 +87,12 @@ impl<M: Model> Instance<M> {
         }
         let n = M::variables().len();
         for (i, &vr) in vrs.iter().enumerate() {
-            // Only an FMI 3.0 instance got past `variable` with the value reference of time.
-            let value = if vr as usize == n {
-                self.snap.time
-            } else {
-                self.snap.io.raw(vr as usize)
+            // Only an FMI 3.0 instance got past `variable` with the value reference of time or
+            // of a `der(u)` input.
+            let value = match (vr as usize).cmp(&n) {
+                std::cmp::Ordering::Less => self.snap.io.raw(vr as usize),
+                std::cmp::Ordering::Equal => self.snap.time,
+                std::cmp::Ordering::Greater => self.snap.io.derivative(Self::derivative_of(vr)),
             };
             put(i, value);
         }
@@ -114,8 +133,16 @@ impl<M: Model> Instance<M> {
                 }
             }
         }
+        let n = M::variables().len();
         for (&vr, &value) in vrs.iter().zip(values) {
-            self.snap.io.set_raw(vr as usize, value);
+            if vr as usize > n {
+                // A `der(u)` input of the FMI 3.0 edition (checked by `variable`).
+                self.snap
+                    .io
+                    .set_derivative(Self::derivative_of(vr) as usize, value);
+            } else {
+                self.snap.io.set_raw(vr as usize, value);
+            }
         }
         Ok(())
     }

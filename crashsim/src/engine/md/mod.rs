@@ -65,6 +65,9 @@ pub struct Var {
     /// The `min` and `max` of a Real, Integer or Enumeration.
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// The `derivative` of a Real: the value reference of the variable this one is the time
+    /// derivative of (an FMI 3.0 input `der(u)` carries the derivative of input `u`).
+    pub derivative: Option<u32>,
 }
 
 impl Var {
@@ -248,11 +251,38 @@ impl Var {
                 .flatten(),
             min: range("min")?,
             max: range("max")?,
+            derivative: match ty {
+                Ty::Real => te
+                    .attribute("derivative")
+                    .map(|d| {
+                        d.trim()
+                            .parse()
+                            .map_err(|_| format!("derivative = \"{d}\" is not a value reference"))
+                    })
+                    .transpose()?,
+                _ => None,
+            },
         })
     }
 }
 
 impl ModelDescription {
+    /// The FMI 3.0 inputs that carry another input's first time derivative (an input whose
+    /// `derivative` names an input): `(vr of u, vr of der(u))`.
+    pub fn input_derivatives(&self) -> Vec<(u32, u32)> {
+        self.vars
+            .iter()
+            .filter(|d| d.is_input())
+            .filter_map(|d| {
+                let of = d.derivative?;
+                self.vars
+                    .iter()
+                    .any(|u| u.vr == of && u.is_input() && u.ty == Ty::Real)
+                    .then_some((of, d.vr))
+            })
+            .collect()
+    }
+
     /// Reads a modelDescription.xml of a Co-Simulation FMU. `Err` names what is missing or
     /// malformed.
     pub fn parse(xml: &str) -> Result<ModelDescription, String> {
@@ -293,21 +323,26 @@ impl ModelDescription {
                     .map(Var::parse)
                     .collect::<Result<_, _>>()?,
             }),
-            // FMI 3.0 Co-Simulation has no input derivatives (canInterpolateInputs is gone).
-            Some("3") => Ok(ModelDescription {
-                fmi_version: FmiVersion::V3,
-                guid: attr(root, "instantiationToken")?.to_string(),
-                model_identifier: attr(cs, "modelIdentifier")?.to_string(),
-                can_interpolate_inputs: false,
-                can_get_and_set_fmu_state: flag(cs, "canGetAndSetFMUState")?,
-                can_serialize_fmu_state: flag(cs, "canSerializeFMUState")?,
-                default_experiment,
-                vars: variables
-                    .children()
-                    .filter(|n| n.is_element() && !n.has_tag_name("Annotations"))
-                    .map(Var::parse3)
-                    .collect::<Result<_, _>>()?,
-            }),
+            // FMI 3.0 Co-Simulation has no input derivatives (canInterpolateInputs is gone): an
+            // FMU that takes them has `der(u)` inputs (`input_derivatives`).
+            Some("3") => {
+                let mut md = ModelDescription {
+                    fmi_version: FmiVersion::V3,
+                    guid: attr(root, "instantiationToken")?.to_string(),
+                    model_identifier: attr(cs, "modelIdentifier")?.to_string(),
+                    can_interpolate_inputs: false,
+                    can_get_and_set_fmu_state: flag(cs, "canGetAndSetFMUState")?,
+                    can_serialize_fmu_state: flag(cs, "canSerializeFMUState")?,
+                    default_experiment,
+                    vars: variables
+                        .children()
+                        .filter(|n| n.is_element() && !n.has_tag_name("Annotations"))
+                        .map(Var::parse3)
+                        .collect::<Result<_, _>>()?,
+                };
+                md.can_interpolate_inputs = !md.input_derivatives().is_empty();
+                Ok(md)
+            }
             _ => Err(format!(
                 "<fmiModelDescription fmiVersion=\"{version}\">: this reader reads FMI 2.0 and 3.0"
             )),

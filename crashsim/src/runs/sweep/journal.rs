@@ -1,10 +1,13 @@
 //! The rows of a sweep as the journal and the workers carry them.
 
 use super::table::{Cell, Kind, COLUMNS};
+use crate::runs::outdir::ResultDir;
 use crate::study::Scenario;
 use crate::Error;
 use serde_json::{json, Value};
 use std::collections::HashMap;
+use std::io::Write;
+use std::path::{Path, PathBuf};
 
 /// The result cells of a run's summary entry, in [`COLUMNS`] order.
 pub fn cells_of_summary(entry: &Value) -> Vec<Cell> {
@@ -78,6 +81,41 @@ pub(super) fn read_rows(text: &str, into: &mut HashMap<String, Row>) {
     for line in text.lines() {
         if let Some((_, row)) = Row::parse(line) {
             into.insert(row.key.clone(), row);
+        }
+    }
+}
+
+/// Creates the sweep's journal, starting it with the journals it takes up, so that a run that
+/// stops (whatever the reason, a refused spec too) passes them on.
+pub(super) fn open_journal(
+    path: &Path,
+    salvaged: &[Vec<u8>],
+) -> std::io::Result<std::io::BufWriter<std::fs::File>> {
+    let mut journal = std::io::BufWriter::new(std::fs::File::create(path)?);
+    for b in salvaged {
+        journal.write_all(b)?;
+        if !b.ends_with(b"\n") && !b.is_empty() {
+            journal.write_all(b"\n")?;
+        }
+    }
+    journal.flush()?;
+    Ok(journal)
+}
+
+/// The staging folder of a sweep until its commit: dropped before (an error, a signal), it
+/// keeps its journal for the next sweep into the same folder if the journal holds rows, and
+/// is removed otherwise.
+pub(super) struct Staged {
+    pub(super) dir: Option<ResultDir>,
+    pub(super) journal: PathBuf,
+}
+
+impl Drop for Staged {
+    fn drop(&mut self) {
+        if let Some(d) = self.dir.take() {
+            if std::fs::metadata(&self.journal).is_ok_and(|m| m.len() > 0) {
+                d.abandon_keeping(super::JOURNAL);
+            }
         }
     }
 }

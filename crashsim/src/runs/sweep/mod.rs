@@ -46,7 +46,7 @@ use super::signals::Signals;
 use crate::engine::{Plan, Units};
 use crate::study::{self, Record, Scenario};
 use crate::Error;
-use journal::{read_rows, status_of};
+use journal::{open_journal, read_rows, status_of, Staged};
 use serde_json::{json, Value};
 use std::collections::HashMap;
 use std::io::Write;
@@ -260,23 +260,6 @@ pub fn run(opts: &Options) -> Result<Summary, Error> {
     })
 }
 
-/// Creates the sweep's journal, starting it with the journals it takes up, so that a run that
-/// stops (whatever the reason, a refused spec too) passes them on.
-fn open_journal(
-    path: &Path,
-    salvaged: &[Vec<u8>],
-) -> std::io::Result<std::io::BufWriter<std::fs::File>> {
-    let mut journal = std::io::BufWriter::new(std::fs::File::create(path)?);
-    for b in salvaged {
-        journal.write_all(b)?;
-        if !b.ends_with(b"\n") && !b.is_empty() {
-            journal.write_all(b"\n")?;
-        }
-    }
-    journal.flush()?;
-    Ok(journal)
-}
-
 /// The jobs of the runs that have no row yet.
 fn jobs_left(runs: &[Run], rows: &[Option<Row>]) -> Vec<Job> {
     runs.iter()
@@ -390,22 +373,4 @@ fn write_result(result: &Path, spec: &Spec, runs: &[Run], rows: &[Row]) -> Resul
     }
     let p = result.join(DIR_JOURNAL);
     std::fs::write(&p, j).map_err(|e| Error::new(format!("{}: {e}", p.display())))
-}
-
-/// The staging folder of a sweep until its commit: dropped before (an error, a signal), it
-/// keeps its journal for the next sweep into the same folder if the journal holds rows, and
-/// is removed otherwise.
-struct Staged {
-    dir: Option<ResultDir>,
-    journal: PathBuf,
-}
-
-impl Drop for Staged {
-    fn drop(&mut self) {
-        if let Some(d) = self.dir.take() {
-            if std::fs::metadata(&self.journal).is_ok_and(|m| m.len() > 0) {
-                d.abandon_keeping(JOURNAL);
-            }
-        }
-    }
 }
