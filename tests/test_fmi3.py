@@ -8,6 +8,7 @@ controller's relay sequence in each case. Hostile calls through ctypes where che
 from __future__ import annotations
 
 import ctypes
+import xml.etree.ElementTree as ET
 import math
 import subprocess
 from ctypes import CFUNCTYPE, POINTER, c_bool, c_char_p, c_double, c_int, c_size_t, c_uint32, c_void_p
@@ -106,6 +107,14 @@ def test_same_variables_and_value_references_plus_time(fmu_id):
     assert [u.variable.name for u in md3.initialUnknowns] == [u.variable.name for u in md2.initialUnknowns]
     cs = md3.coSimulation
     assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate and not cs.hasEventMode  # FMPy's names
+    # The sampled controller declares its default sample period as its fixed internal step.
+    fixed = ET.parse(extracted(fmi3_fmu(fmu_id)).unzipdir + "/modelDescription.xml").getroot() \
+        .find("CoSimulation").get("fixedInternalStepSize")
+    if fmu_id == "abs":
+        period = next(v for v in md2.modelVariables if v.name == "sample_period")
+        assert fixed is not None and float(fixed) == float(period.start), (fixed, period.start)
+    else:
+        assert fixed is None, fixed
     assert md3.defaultExperiment.stepSize == md2.defaultExperiment.stepSize
 
 

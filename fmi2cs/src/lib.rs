@@ -48,6 +48,10 @@ pub struct ModelInfo {
     pub default_step: f64,
     /// `canInterpolateInputs`: the model uses first-order input derivatives.
     pub can_interpolate_inputs: bool,
+    /// FMI 3.0's `fixedInternalStepSize`: the name of the parameter whose start value is the
+    /// model's fixed internal step (a sampled controller's period), which the FMI 3.0 edition
+    /// declares; `None` for a model without one. (FMI 2.0 has no such attribute.)
+    pub fixed_internal_step: Option<&'static str>,
 }
 
 impl ModelInfo {
@@ -68,6 +72,7 @@ impl ModelInfo {
             default_stop: 2.0,
             default_step: 1e-3,
             can_interpolate_inputs: false,
+            fixed_internal_step: None,
         }
     }
 }

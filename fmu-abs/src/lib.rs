@@ -41,10 +41,15 @@ impl Abs {
 }
 
 impl Model for Abs {
-    const INFO: ModelInfo = ModelInfo::new(
-        "abs",
-        "Vehicle dynamics controller: ABS slip relay per axle, active suspension, anti-pitch and under-pitch (sampled)",
-    );
+    // FMI 3.0's fixedInternalStepSize: the default sample period (the controller's outputs
+    // change only at its sample instants).
+    const INFO: ModelInfo = ModelInfo {
+        fixed_internal_step: Some("sample_period"),
+        ..ModelInfo::new(
+            "abs",
+            "Vehicle dynamics controller: ABS slip relay per axle, active suspension, anti-pitch and under-pitch (sampled)",
+        )
+    };
 
     fn variables() -> &'static [Variable] {
         Vars::table()

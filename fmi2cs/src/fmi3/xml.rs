@@ -30,7 +30,7 @@ fn body(info: &ModelInfo, vars: &[Variable], ders: &[InputDerivative], token: &s
         escape(info.version),
         env!("CARGO_PKG_VERSION"),
     );
-    co_simulation(&mut x, info);
+    co_simulation(&mut x, info, vars);
     let mut all: Vec<Variable> = vars.to_vec();
     all.push(TIME);
     all.extend(ders.iter().map(|d| d.var));
@@ -54,10 +54,20 @@ fn body(info: &ModelInfo, vars: &[Variable], ders: &[InputDerivative], token: &s
 /// The `CoSimulation` capabilities: what the layer does for every model (FMU states, variable
 /// steps, many instances) and what it has not (events, clocks, early return, intermediate
 /// update, derivatives).
-fn co_simulation(x: &mut String, info: &ModelInfo) {
+fn co_simulation(x: &mut String, info: &ModelInfo, vars: &[Variable]) {
+    let fixed = info
+        .fixed_internal_step
+        .map(|name| {
+            let v = vars.iter().find(|v| v.name == name);
+            let step = v.and_then(|v| v.start).unwrap_or_else(|| {
+                panic!("fixed_internal_step names {name}, which is no variable with a start value")
+            });
+            format!(r#" fixedInternalStepSize="{}""#, num(step))
+        })
+        .unwrap_or_default();
     let _ = writeln!(
         x,
-        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>"#,
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true"{fixed} maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>"#,
         escape(info.model_identifier),
     );
 }

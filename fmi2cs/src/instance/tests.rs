@@ -97,6 +97,7 @@ impl Model for TestModel {
         default_stop: 10.0,
         default_step: 0.1,
         can_interpolate_inputs: true,
+        fixed_internal_step: None,
     };
     fn variables() -> &'static [Variable] {
         Vars::table()
