@@ -1,4 +1,4 @@
-//! Only a table, one entry per symbol: the `#[no_mangle]` `fmi3*` symbols of one model, every
+//! This file is only a table: the `#[no_mangle]` `fmi3*` symbols of one model, one entry per
 //! function of `fmi3Functions.h` (75), each forwarding to [`crate::fmi3::ffi`].
 //! [`export_fmu!`](crate::export_fmu) invokes this beside the `fmi2*` set.
 
