@@ -1,6 +1,6 @@
 //! FMU states of an instance, and reading and forging serialized states.
 
-use crate::{FmuState, Inst, ERROR, OK};
+use crate::{FmuState, Importer, Inst, ERROR, OK};
 use std::ffi::c_char;
 
 impl Inst {
@@ -38,38 +38,6 @@ impl Inst {
             )
         };
         (st, s)
-    }
-
-    /// The instance's complete observable state as a serialized FMU state (get, serialize,
-    /// free); `None` if any of the three calls is refused (for example in Fatal).
-    pub fn snapshot(&self) -> Option<Vec<u8>> {
-        let (st, mut s) = self.get_state();
-        if st != OK {
-            return None;
-        }
-        let (st2, bytes) = self.serialize(s);
-        let st3 = self.free_state(&mut s);
-        (st2 == OK && st3 == OK).then_some(bytes)
-    }
-
-    /// Everything observable about the instance, to check that a refused call changed nothing:
-    /// the serialized FMU state, or (where it cannot be serialized) the state name and every
-    /// variable's value read back.
-    pub fn fingerprint(&self) -> Option<Vec<u8>> {
-        if let Some(b) = self.snapshot() {
-            return Some(b);
-        }
-        let (st, s) = self.get_state();
-        if st != OK {
-            return None;
-        }
-        let mut s = s;
-        self.free_state(&mut s);
-        let mut out = Vec::new();
-        for v in &self.md().vars {
-            out.extend_from_slice(&self.read_bits(v).1.to_le_bytes());
-        }
-        Some(out)
     }
 
     /// The state-machine state recorded in the serialized FMU state (`"snapshot":{"state":..}`).

@@ -12,6 +12,29 @@ pub fn exclusive<R>(f: impl FnOnce() -> R) -> R {
     f()
 }
 
+/// Runs the instantiation `call` of an instance named `name` under the shared side of the lock
+/// that [`exclusive`] takes; with `panic_in`, sets `FMI2CS_TEST_PANIC` to `FUNCTION@NAME` for
+/// the call (exclusively, since the environment is the process's).
+pub(crate) fn instantiating<R>(
+    panic_in: Option<&str>,
+    name: Option<&[u8]>,
+    call: impl FnOnce() -> R,
+) -> R {
+    match panic_in {
+        None => {
+            let _g = INSTANTIATE.read().unwrap_or_else(|e| e.into_inner());
+            call()
+        }
+        Some(func) => exclusive(|| {
+            let name = String::from_utf8_lossy(name.unwrap_or_default());
+            std::env::set_var("FMI2CS_TEST_PANIC", format!("{func}@{name}"));
+            let c = call();
+            std::env::remove_var("FMI2CS_TEST_PANIC");
+            c
+        }),
+    }
+}
+
 /// The `fmuResourceLocation` an instance of FMU `id` gets: the `resources/` folder build.sh staged
 /// for it (`target/fmu-stage/<id>/resources/`, where a system FMU such as crash.fmu finds the
 /// FMUs it holds), else `dist/` (the FMUs of `fmus.txt` read nothing from it).
@@ -111,19 +134,7 @@ impl Inst {
                 a.logging_on as i32,
             )
         };
-        let c = match &a.panic_in {
-            None => {
-                let _g = INSTANTIATE.read().unwrap_or_else(|e| e.into_inner());
-                call()
-            }
-            Some(func) => exclusive(|| {
-                let name = String::from_utf8_lossy(a.name.as_deref().unwrap_or_default());
-                std::env::set_var("FMI2CS_TEST_PANIC", format!("{func}@{name}"));
-                let c = call();
-                std::env::remove_var("FMI2CS_TEST_PANIC");
-                c
-            }),
-        };
+        let c = instantiating(a.panic_in.as_deref(), a.name.as_deref(), call);
         if c.is_null() {
             return Err(log.records());
         }
@@ -173,6 +184,7 @@ impl Inst {
     }
 
     // -- life cycle --
+    // (Also the trait Importer's, which forwards here.)
 
     pub fn setup(&mut self, stop: Option<f64>) -> i32 {
         let start = self.md().start_time;
@@ -209,14 +221,7 @@ impl Inst {
     }
     /// setupExperiment (without stop time), enter and exit initialization; all must be OK.
     pub fn init(&mut self) -> &mut Self {
-        for (what, st) in [
-            ("fmi2SetupExperiment", self.setup(None)),
-            ("fmi2EnterInitializationMode", self.enter_init()),
-            ("fmi2ExitInitializationMode", self.exit_init()),
-        ] {
-            assert_eq!(st, OK, "{}: {what}: {}", self.fmu.id, self.log.text());
-        }
-        self
+        Importer::init(self)
     }
     pub fn do_step(&mut self, t: f64, h: f64) -> i32 {
         let st = unsafe { (self.f().do_step)(self.c, t, h, 1) };
@@ -227,117 +232,85 @@ impl Inst {
     }
     /// A step from the tracked time; must be OK.
     pub fn step_ok(&mut self, h: f64) {
-        let t = self.t;
-        let st = self.do_step(t, h);
-        assert_eq!(
-            st,
-            OK,
-            "{}: fmi2DoStep({t}, {h}): {}",
-            self.fmu.id,
-            self.log.text()
-        );
+        Importer::step_ok(self, h)
     }
+}
 
-    // -- values --
-
-    pub fn get_real(&self, vrs: &[Vr]) -> (i32, Vec<f64>) {
+impl Importer for Inst {
+    type Fmu = Fmu;
+    fn id(&self) -> &'static str {
+        self.fmu.id
+    }
+    fn md(&self) -> &'static ModelDescription {
+        &self.fmu.md
+    }
+    fn name(&self) -> &[u8] {
+        &self.name
+    }
+    fn sink(&self) -> &LogSink {
+        &self.log
+    }
+    fn t(&self) -> f64 {
+        self.t
+    }
+    fn begin_init(&mut self) -> i32 {
+        match self.setup(None) {
+            OK => self.enter_init(),
+            st => st,
+        }
+    }
+    fn exit_init(&mut self) -> i32 {
+        Inst::exit_init(self)
+    }
+    fn terminate(&mut self) -> i32 {
+        Inst::terminate(self)
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> i32 {
+        Inst::do_step(self, t, h)
+    }
+    fn machine_state(&self) -> Option<String> {
+        Inst::machine_state(self)
+    }
+    fn get_real(&self, vrs: &[Vr]) -> (i32, Vec<f64>) {
         let mut v = vec![0.0; vrs.len()];
         let st = unsafe { (self.f().get_real)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         (st, v)
     }
-    pub fn get_integer(&self, vrs: &[Vr]) -> (i32, Vec<i32>) {
+    fn get_integer(&self, vrs: &[Vr]) -> (i32, Vec<i32>) {
         let mut v = vec![0; vrs.len()];
         let st = unsafe { (self.f().get_integer)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         (st, v)
     }
-    pub fn get_boolean(&self, vrs: &[Vr]) -> (i32, Vec<i32>) {
+    fn get_boolean(&self, vrs: &[Vr]) -> (i32, Vec<i32>) {
         let mut v = vec![0; vrs.len()];
         let st = unsafe { (self.f().get_boolean)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         (st, v)
     }
-    pub fn set_real(&mut self, vrs: &[Vr], vals: &[f64]) -> i32 {
+    fn set_real(&mut self, vrs: &[Vr], vals: &[f64]) -> i32 {
         assert_eq!(vrs.len(), vals.len());
         unsafe { (self.f().set_real)(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
     }
-    pub fn set_integer(&mut self, vrs: &[Vr], vals: &[i32]) -> i32 {
+    fn set_integer(&mut self, vrs: &[Vr], vals: &[i32]) -> i32 {
         assert_eq!(vrs.len(), vals.len());
         unsafe { (self.f().set_integer)(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
     }
-    pub fn set_boolean(&mut self, vrs: &[Vr], vals: &[i32]) -> i32 {
+    fn set_boolean(&mut self, vrs: &[Vr], vals: &[i32]) -> i32 {
         assert_eq!(vrs.len(), vals.len());
         unsafe { (self.f().set_boolean)(self.c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
     }
-    /// Sets a variable by name from an f64 (converted to the variable's type).
-    pub fn set_by_name(&mut self, name: &str, value: f64) -> i32 {
-        let v = self
-            .md()
-            .vars
-            .iter()
-            .find(|v| v.name == name)
-            .unwrap_or_else(|| panic!("no variable {name}"));
-        match v.ty {
-            VarType::Real => self.set_real(&[v.vr], &[value]),
-            VarType::Integer => self.set_integer(&[v.vr], &[value as i32]),
-            VarType::Boolean => self.set_boolean(&[v.vr], &[(value != 0.0) as i32]),
-            other => unreachable!(
-                "{name}: <{}>, refused by ModelDescription::parse",
-                other.name()
-            ),
-        }
+    fn get_state(&self) -> (i32, FmuState) {
+        Inst::get_state(self)
     }
-
-    /// Reads one variable with the Get function of its type: the status and the value as an
-    /// IEEE-754 bit pattern (Integers and Booleans widened as unsigned 32-bit numbers).
-    pub fn read_bits(&self, v: &Var) -> (i32, u64) {
-        match v.ty {
-            VarType::Real => {
-                let (st, x) = self.get_real(&[v.vr]);
-                (st, x[0].to_bits())
-            }
-            VarType::Integer => {
-                let (st, x) = self.get_integer(&[v.vr]);
-                (st, x[0] as u32 as u64)
-            }
-            VarType::Boolean => {
-                let (st, x) = self.get_boolean(&[v.vr]);
-                (st, x[0] as u32 as u64)
-            }
-            other => unreachable!(
-                "{}: <{}>, refused by ModelDescription::parse",
-                v.name,
-                other.name()
-            ),
-        }
+    fn set_state(&mut self, s: FmuState) -> i32 {
+        Inst::set_state(self, s)
     }
-
-    /// Every output, as IEEE-754 bit patterns (Integers and Booleans widened), for bit-identical
-    /// comparisons. Panics unless the reads return OK.
-    pub fn outputs_bits(&self) -> Vec<u64> {
-        self.md()
-            .outputs()
-            .map(|v| {
-                let (st, b) = self.read_bits(v);
-                assert_eq!(st, OK, "{}: {}", v.name, self.log.text());
-                b
-            })
-            .collect()
+    fn free_state(&self, s: &mut FmuState) -> i32 {
+        Inst::free_state(self, s)
     }
-
-    /// Sets every Real input to the deterministic test signal for step `k` (see [`signal`]).
-    pub fn drive_inputs(&mut self, k: usize) {
-        let md = self.md();
-        let (vrs, vals): (Vec<Vr>, Vec<f64>) = md
-            .inputs(VarType::Real)
-            .enumerate()
-            .map(|(i, v)| (v.vr, signal(md, v, i, k)))
-            .unzip();
-        let st = self.set_real(&vrs, &vals);
-        assert_eq!(
-            st,
-            OK,
-            "{}: setting inputs: {}",
-            self.fmu.id,
-            self.log.text()
-        );
+    fn serialize(&self, s: FmuState) -> (i32, Vec<u8>) {
+        Inst::serialize(self, s)
+    }
+    fn deserialize(&self, bytes: &[u8]) -> (i32, FmuState) {
+        Inst::deserialize(self, bytes)
     }
 }

@@ -35,8 +35,11 @@
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 mod abi;
+mod abi3;
+mod api;
 mod fmu_state;
 mod inst;
+mod inst3;
 mod load;
 mod log;
 mod md;
@@ -44,8 +47,11 @@ mod reach;
 mod witness;
 
 pub use abi::*;
+pub use abi3::*;
+pub use api::*;
 pub use fmu_state::*;
 pub use inst::*;
+pub use inst3::*;
 pub use load::*;
 pub use log::*;
 pub use md::*;

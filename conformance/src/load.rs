@@ -1,6 +1,6 @@
 //! Loading: each FMU's shared library and model description, once per process.
 
-use crate::{Fns, ModelDescription, FMU_IDS};
+use crate::{Fns, Fns3, ModelDescription, FMU_IDS};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -60,18 +60,25 @@ pub fn library_path(id: &str) -> PathBuf {
     );
 }
 
-fn load(id: &'static str) -> Fmu {
+/// The model description `fmu-<id>/<xml>` (read by the master's reader), the shared library
+/// and its path.
+fn open(id: &'static str, xml: &str) -> (ModelDescription, PathBuf, libloading::Library) {
     let root = workspace_root();
-    let xml_path = root.join(format!("fmu-{id}/modelDescription.xml"));
-    let xml = std::fs::read_to_string(&xml_path)
+    let xml_path = root.join(format!("fmu-{id}/{xml}"));
+    let text = std::fs::read_to_string(&xml_path)
         .unwrap_or_else(|e| panic!("{}: {e}: run ./build.sh first", xml_path.display()));
     let md =
-        ModelDescription::parse(&xml).unwrap_or_else(|e| panic!("{}: {e}", xml_path.display()));
+        ModelDescription::parse(&text).unwrap_or_else(|e| panic!("{}: {e}", xml_path.display()));
     assert_eq!(md.model_identifier, id);
     let so = library_path(id);
     // SAFETY: loading our own FMU; its initializers are Rust std only.
     let lib = unsafe { libloading::Library::new(&so) }
         .unwrap_or_else(|e| panic!("dlopen {}: {e}: run ./build.sh first", so.display()));
+    (md, so, lib)
+}
+
+fn load(id: &'static str) -> Fmu {
+    let (md, so, lib) = open(id, "modelDescription.xml");
     macro_rules! sym {
         ($name:literal) => {
             // SAFETY: the symbol is declared with the FMI 2.0 signature above.
@@ -132,4 +139,45 @@ pub fn fmu(id: &str) -> &'static Fmu {
         .position(|x| *x == id)
         .unwrap_or_else(|| panic!("unknown FMU {id}"));
     CELLS[i].get_or_init(|| load(FMU_IDS[i]))
+}
+
+/// One loaded FMU, FMI 3.0 edition: the same shared library as [`Fmu`] (it exports both sets of
+/// functions), the FMI 3.0 model description `fmu-<id>/fmi3/modelDescription.xml` (what
+/// `dist/fmi3/<id>.fmu` holds), the 75 `fmi3*` functions.
+pub struct Fmu3 {
+    pub id: &'static str,
+    pub so: PathBuf,
+    pub md: ModelDescription,
+    pub f: Fns3,
+    _lib: libloading::Library,
+}
+
+// SAFETY: as for `Fmu`.
+unsafe impl Sync for Fmu3 {}
+unsafe impl Send for Fmu3 {}
+
+/// The loaded FMU `id` in its FMI 3.0 edition; loaded once per process.
+pub fn fmu3(id: &str) -> &'static Fmu3 {
+    static CELLS: [OnceLock<Fmu3>; FMU_IDS.len()] = [const { OnceLock::new() }; FMU_IDS.len()];
+    let i = FMU_IDS
+        .iter()
+        .position(|x| *x == id)
+        .unwrap_or_else(|| panic!("unknown FMU {id}"));
+    CELLS[i].get_or_init(|| {
+        let id = FMU_IDS[i];
+        let (md, so, lib) = open(id, "fmi3/modelDescription.xml");
+        assert_eq!(
+            md.fmi_version,
+            crate::FmiVersion::V3,
+            "fmu-{id}/fmi3/modelDescription.xml"
+        );
+        let f = Fns3::load(&lib, &so);
+        Fmu3 {
+            id,
+            so,
+            md,
+            f,
+            _lib: lib,
+        }
+    })
 }

@@ -30,9 +30,19 @@ impl std::fmt::Display for Record {
 #[derive(Default, Debug)]
 pub struct LogSink {
     pub(crate) records: Mutex<Vec<Record>>,
+    /// The instance name, for FMI 3.0, whose `logMessage` is not given one (the records of an
+    /// FMI 3.0 instance carry it, so that they read as the FMI 2.0 ones).
+    pub(crate) owner: Vec<u8>,
 }
 
 impl LogSink {
+    /// The sink of the FMI 3.0 instance named `owner`.
+    pub fn owned_by(owner: &[u8]) -> LogSink {
+        LogSink {
+            records: Mutex::default(),
+            owner: owner.to_vec(),
+        }
+    }
     pub fn records(&self) -> Vec<Record> {
         self.records
             .lock()
@@ -91,6 +101,30 @@ pub unsafe extern "C" fn capture_logger(
         status,
         category: String::from_utf8_lossy(&cstr_bytes(category)).into_owned(),
         message: String::from_utf8_lossy(&cstr_bytes(message)).replace("%%", "%"),
+    };
+    if let Ok(mut r) = sink.records.lock() {
+        r.push(rec);
+    }
+}
+
+/// The `logMessage` callback given to every FMI 3.0 instance (`instanceEnvironment` is its
+/// [`LogSink`]). FMI 3.0 escapes `#` as `##` (a single `#` delimits a value reference); the
+/// message is kept with `##` turned back into `#`. Never panics.
+pub unsafe extern "C" fn capture_log_message(
+    env: *mut c_void,
+    status: i32,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    if env.is_null() {
+        return;
+    }
+    let sink = &*(env as *const LogSink);
+    let rec = Record {
+        instance: sink.owner.clone(),
+        status,
+        category: String::from_utf8_lossy(&cstr_bytes(category)).into_owned(),
+        message: String::from_utf8_lossy(&cstr_bytes(message)).replace("##", "#"),
     };
     if let Ok(mut r) = sink.records.lock() {
         r.push(rec);

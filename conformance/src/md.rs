@@ -7,10 +7,13 @@ use crashsim::engine::md as engine;
 /// The variables as the master reads them; their base types (`Ty`, here `VarType`) are only
 /// Real, Integer and Boolean, which [`ModelDescription::parse`] makes sure of (an fmi2cs FMU
 /// has no others).
-pub use engine::{Ty as VarType, Var};
+pub use engine::{FmiVersion, Ty as VarType, Var};
 
 #[derive(Clone, Debug)]
 pub struct ModelDescription {
+    /// 2.0 or 3.0 (`fmiVersion`).
+    pub fmi_version: FmiVersion,
+    /// The FMI 2.0 `guid`, or the FMI 3.0 `instantiationToken`.
     pub guid: String,
     pub model_identifier: String,
     pub start_time: f64,
@@ -47,6 +50,7 @@ impl ModelDescription {
         };
         md.vars.iter().try_for_each(check_type)?;
         Ok(ModelDescription {
+            fmi_version: md.fmi_version,
             guid: md.guid,
             model_identifier: md.model_identifier,
             start_time: de.start_time.unwrap_or(0.0),

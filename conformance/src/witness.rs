@@ -12,19 +12,18 @@ pub fn signal(_md: &ModelDescription, v: &Var, i: usize, k: usize) -> f64 {
 }
 
 /// An undisturbed instance that steps with the deterministic inputs and records every output
-/// after each step (bit patterns); the reference to compare disturbed runs with.
-pub struct Witness {
-    pub inst: Inst,
+/// after each step (bit patterns); the reference to compare disturbed runs with. `F` is the
+/// edition: [`Fmu`] (FMI 2.0) or [`Fmu3`] (FMI 3.0).
+pub struct Witness<F: Edition = Fmu> {
+    pub inst: F::Inst,
     pub k: usize,
     pub trace: Vec<Vec<u64>>,
 }
 
-impl Witness {
-    pub fn new(fmu: &'static Fmu, name: &str) -> Witness {
-        let mut inst = Inst::new(fmu, name);
-        inst.init();
+impl<F: Edition> Witness<F> {
+    pub fn new(fmu: &'static F, name: &str) -> Witness<F> {
         Witness {
-            inst,
+            inst: fmu.initialized(name),
             k: 0,
             trace: Vec::new(),
         }
@@ -42,25 +41,26 @@ impl Witness {
         }
     }
     /// A fresh witness's trace of `n` steps.
-    pub fn reference(fmu: &'static Fmu, n: usize) -> Vec<Vec<u64>> {
+    pub fn reference(fmu: &'static F, n: usize) -> Vec<Vec<u64>> {
         let mut w = Witness::new(fmu, "reference");
         w.steps(n);
         w.trace
     }
     /// Asserts that nothing was logged and that the trace equals `reference` (bit for bit).
     pub fn assert_matches(&self, reference: &[Vec<u64>]) {
-        let recs = self.inst.log.records();
+        let sink = self.inst.sink();
         assert!(
-            recs.is_empty(),
+            sink.records().is_empty(),
             "the witness logged: {}",
-            self.inst.log.text()
+            sink.text()
         );
         assert!(reference.len() >= self.trace.len());
         for (k, (a, b)) in self.trace.iter().zip(reference).enumerate() {
             assert_eq!(
-                a, b,
+                a,
+                b,
                 "{}: witness differs from the undisturbed run at step {k}",
-                self.inst.fmu.id
+                self.inst.id()
             );
         }
     }
@@ -83,26 +83,28 @@ unsafe fn sysconf_pagesize() -> u64 {
     sysconf(SC_PAGESIZE) as u64
 }
 
-/// Asserts a refused call: status `expected` and a logged record containing every fragment.
+/// Asserts a refused call (of either edition): status `expected` and a logged record, naming the
+/// instance, containing every fragment.
 #[track_caller]
-pub fn expect_refused(inst: &Inst, st: i32, expected: i32, fragments: &[&str]) -> Record {
+pub fn expect_refused<I: Importer>(inst: &I, st: i32, expected: i32, fragments: &[&str]) -> Record {
+    let log = inst.sink();
     assert_eq!(
         st,
         expected,
         "{}: expected {} got {}; log:\n{}",
-        inst.fmu.id,
+        inst.id(),
         status_name(expected),
         status_name(st),
-        inst.log.text()
+        log.text()
     );
-    let rec = inst.log.find(fragments).unwrap_or_else(|| {
+    let rec = log.find(fragments).unwrap_or_else(|| {
         panic!(
             "{}: no log record containing {fragments:?}; log:\n{}",
-            inst.fmu.id,
-            inst.log.text()
+            inst.id(),
+            log.text()
         )
     });
     assert_eq!(rec.status, expected, "{rec}");
-    assert_eq!(rec.instance, inst.name, "{rec}");
+    assert_eq!(rec.instance, inst.name(), "{rec}");
     rec
 }
