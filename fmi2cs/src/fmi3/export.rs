@@ -11,6 +11,7 @@ macro_rules! __export_fmi3 {
         const _: () = {
             use std::os::raw::c_char;
             use $crate::fmi3::ffi::{self, reasons};
+            use $crate::fmi3::instance::allowed;
             use $crate::fmi3::types::*;
             use $crate::vars::VarType;
             type M = $model;
@@ -246,7 +247,7 @@ macro_rules! __export_fmi3 {
                 n: usize,
                 _v: *mut fmi3Clock,
             ) -> fmi3Status {
-                ffi::refuse_type::<M>(c, "fmi3GetClock", "Clock", ffi::get_or_set(true), vr, n)
+                ffi::refuse_type::<M>(c, "fmi3GetClock", "Clock", allowed::CLOCK, vr, n)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetClock(
@@ -255,7 +256,7 @@ macro_rules! __export_fmi3 {
                 n: usize,
                 _v: *const fmi3Clock,
             ) -> fmi3Status {
-                ffi::refuse_type::<M>(c, "fmi3SetClock", "Clock", ffi::get_or_set(false), vr, n)
+                ffi::refuse_type::<M>(c, "fmi3SetClock", "Clock", allowed::CLOCK, vr, n)
             }
 
             // ---- dependencies, FMU states, derivatives ---------------------------------------
@@ -377,7 +378,7 @@ macro_rules! __export_fmi3 {
                     c,
                     "fmi3GetIntervalDecimal",
                     "Clock",
-                    ffi::get_or_set(true),
+                    allowed::CLOCK_INTERVAL,
                     vr,
                     n,
                 )
@@ -395,7 +396,7 @@ macro_rules! __export_fmi3 {
                     c,
                     "fmi3GetIntervalFraction",
                     "Clock",
-                    ffi::get_or_set(true),
+                    allowed::CLOCK_INTERVAL,
                     vr,
                     n,
                 )
@@ -411,7 +412,7 @@ macro_rules! __export_fmi3 {
                     c,
                     "fmi3GetShiftDecimal",
                     "Clock",
-                    ffi::get_or_set(true),
+                    allowed::CLOCK_INTERVAL,
                     vr,
                     n,
                 )
@@ -428,7 +429,7 @@ macro_rules! __export_fmi3 {
                     c,
                     "fmi3GetShiftFraction",
                     "Clock",
-                    ffi::get_or_set(true),
+                    allowed::CLOCK_INTERVAL,
                     vr,
                     n,
                 )
@@ -444,7 +445,7 @@ macro_rules! __export_fmi3 {
                     c,
                     "fmi3SetIntervalDecimal",
                     "Clock",
-                    ffi::get_or_set(false),
+                    allowed::CLOCK_INTERVAL,
                     vr,
                     n,
                 )
@@ -461,7 +462,7 @@ macro_rules! __export_fmi3 {
                     c,
                     "fmi3SetIntervalFraction",
                     "Clock",
-                    ffi::get_or_set(false),
+                    allowed::CLOCK_INTERVAL,
                     vr,
                     n,
                 )
@@ -477,7 +478,7 @@ macro_rules! __export_fmi3 {
                     c,
                     "fmi3SetShiftDecimal",
                     "Clock",
-                    ffi::get_or_set(false),
+                    allowed::CLOCK_INTERVAL,
                     vr,
                     n,
                 )
@@ -494,7 +495,7 @@ macro_rules! __export_fmi3 {
                     c,
                     "fmi3SetShiftFraction",
                     "Clock",
-                    ffi::get_or_set(false),
+                    allowed::CLOCK_INTERVAL,
                     vr,
                     n,
                 )

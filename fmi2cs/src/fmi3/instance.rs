@@ -36,6 +36,12 @@ pub mod allowed {
     pub const GET_OUTPUT_DERIVATIVES: u32 = shared::GET_OUTPUT_DERIVATIVES;
     /// StepMode.
     pub const DO_STEP: u32 = shared::DO_STEP;
+    /// `fmi3GetClock` / `fmi3SetClock`: Event Mode only (clocks are active only there; "during
+    /// Step Mode, clocked variables can not be set or get"), which this FMU has not: no state.
+    pub const CLOCK: u32 = 0;
+    /// `fmi3Get`/`fmi3SetInterval*`, `fmi3Get`/`fmi3SetShift*`: Initialization Mode (and Event
+    /// Mode).
+    pub const CLOCK_INTERVAL: u32 = shared::EXIT_INIT;
 }
 
 /// What `fmi3DoStep` reports besides its status.

@@ -6,6 +6,7 @@
 //! modelDescription.
 
 use super::ffi;
+use super::instance::allowed;
 use super::types::*;
 use crate::instance::tests::TestModel;
 use crate::instance::{Instance, State};
@@ -277,7 +278,8 @@ const STATE_TABLE: &[(&str, &str)] = &[
     ("fmi3SetUInt64", "INS"),
     ("fmi3GetString", "NSTE"),
     ("fmi3SetBinary", "INS"),
-    ("fmi3GetClock", "NSTE"),
+    ("fmi3GetClock", ""),
+    ("fmi3SetIntervalDecimal", "N"),
     ("fmi3GetFMUState", "INSTE"),
     ("fmi3FreeFMUState", "INSTE"),
     ("fmi3GetOutputDerivatives", "STE"),
@@ -301,9 +303,21 @@ fn perform(c: fmi3Instance, call: &str) -> fmi3Status {
             "fmi3GetInt32" => get_i32(c, "count").0,
             "fmi3GetBoolean" => get_bool(c, "big").0,
             "fmi3SetFloat64" => set_f64(c, "u", 1.0),
-            "fmi3GetFloat32" | "fmi3GetString" | "fmi3GetClock" => {
+            "fmi3GetFloat32" | "fmi3GetString" => {
                 ffi::refuse_type::<M>(c, leak(call), "X", ffi::get_or_set(true), none.as_ptr(), 0)
             }
+            // As export.rs calls them: clocks only in Event Mode, intervals in initialization.
+            "fmi3GetClock" => {
+                ffi::refuse_type::<M>(c, leak(call), "X", allowed::CLOCK, none.as_ptr(), 0)
+            }
+            "fmi3SetIntervalDecimal" => ffi::refuse_type::<M>(
+                c,
+                leak(call),
+                "X",
+                allowed::CLOCK_INTERVAL,
+                none.as_ptr(),
+                0,
+            ),
             "fmi3SetUInt64" | "fmi3SetBinary" => {
                 ffi::refuse_type::<M>(c, leak(call), "X", ffi::get_or_set(false), none.as_ptr(), 0)
             }
