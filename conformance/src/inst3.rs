@@ -390,3 +390,45 @@ impl Importer for Inst3 {
         self.probe_state()
     }
 }
+
+/// Why the FMI 3.0 edition of FMU `id` cannot be tested yet, if it cannot (`None`: it can):
+/// once per process, an instance is made and initialized, and a refusal that names a known
+/// limitation is turned into its reason. Known: crash.fmu's runtime reads its resources from an
+/// FMI 2.0 `file:` URI, where FMI 3.0 gives `resourcePath`, a native path (being changed); once
+/// it takes the path, the check finds nothing and the FMU is tested like the others.
+pub fn fmi3_skip(id: &str) -> Option<&'static str> {
+    static CELLS: [std::sync::OnceLock<Option<&'static str>>; FMU_IDS.len()] =
+        [const { std::sync::OnceLock::new() }; FMU_IDS.len()];
+    let i = FMU_IDS.iter().position(|x| *x == id)?;
+    *CELLS[i].get_or_init(|| {
+        let mut inst = Inst3::new(fmu3(id), "probe");
+        let st = match inst.begin_init() {
+            OK => inst.exit_init(),
+            st => st,
+        };
+        (st != OK && inst.log.find(&["is not a file: URI"]).is_some()).then_some(
+            "its runtime takes FMI 2.0's fmuResourceLocation (a file: URI) and refuses FMI 3.0's \
+             resourcePath (a native path) in fmi3ExitInitializationMode",
+        )
+    })
+}
+
+/// Whether FMU `id`'s FMI 3.0 edition is tested; if not, says why on stderr.
+pub fn fmi3_tested(id: &str) -> bool {
+    match fmi3_skip(id) {
+        None => true,
+        Some(why) => {
+            eprintln!("{id}: FMI 3.0 edition skipped: {why}");
+            false
+        }
+    }
+}
+
+/// The FMUs whose FMI 3.0 edition is tested ([`fmi3_skip`]).
+pub fn fmi3_ids() -> Vec<&'static str> {
+    FMU_IDS
+        .iter()
+        .copied()
+        .filter(|id| fmi3_tested(id))
+        .collect()
+}
