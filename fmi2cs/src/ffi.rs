@@ -73,6 +73,12 @@ fn is_live(c: fmi2Component) -> bool {
     live
 }
 
+/// Whether `c` is a live instance (for the tests).
+#[cfg(test)]
+pub(crate) fn is_live_instance(c: fmi2Component) -> bool {
+    is_live(c)
+}
+
 /// Calls `f` on the instance behind `c`, catching panics. A bad pointer returns `fmi2Error`
 /// (nothing to log to); a Fatal instance refuses every call but `fmi2FreeInstance`.
 fn with_instance<M: Model>(

@@ -77,9 +77,29 @@ pub(crate) fn register_instance<M: Model>(inst: Box<Instance<M>>) -> fmi2Compone
 /// `fmi2FreeInstance`. Accepted in every state (also Fatal, so that memory is released);
 /// a NULL, unknown or already freed pointer is ignored.
 pub fn free_instance<M: Model>(c: fmi2Component) {
+    free_instance_in::<M>(c, Edition::Fmi2)
+}
+
+/// `fmi2FreeInstance` / `fmi3FreeInstance`: an instance made through the other edition's
+/// functions is not freed (it stays usable through them), and the refusal is logged, as every
+/// other call of the wrong edition is refused.
+pub(crate) fn free_instance_in<M: Model>(c: fmi2Component, edition: Edition) {
     let _ = catch_unwind(|| {
         if c.is_null() {
             return;
+        }
+        if is_live(c) {
+            // SAFETY: registered, so a live `Instance<M>`; no other call on it runs meanwhile
+            // (the standard forbids concurrent calls on one instance).
+            let inst = unsafe { &*(c as *const Instance<M>) };
+            if inst.edition() != edition {
+                let call = edition.pick("fmi2FreeInstance", "fmi3FreeInstance");
+                let made_by = inst.call_name("fmi2Instantiate", "fmi3InstantiateCoSimulation");
+                inst.error(&format!(
+                    "{call}: refused, the instance was made by {made_by}; call the functions of that edition"
+                ));
+                return;
+            }
         }
         // When the last instance is gone the set gives its memory back, so that nothing is left
         // on the heap (reachable only from this library's statics) when a master unloads it.

@@ -135,9 +135,10 @@ pub unsafe fn instantiate_other<M: Model>(
     std::ptr::null_mut()
 }
 
-/// `fmi3FreeInstance`: as `fmi2FreeInstance` (any state; NULL, unknown or freed ignored).
+/// `fmi3FreeInstance`: as `fmi2FreeInstance` (any state; NULL, unknown or freed ignored; an
+/// instance made by `fmi2Instantiate` is not freed, the refusal logged).
 pub fn free_instance<M: Model>(c: fmi3Instance) {
-    crate::ffi::free_instance::<M>(c)
+    crate::ffi::free_instance_in::<M>(c, Edition::Fmi3)
 }
 
 /// # Safety

@@ -689,7 +689,19 @@ fn hostile_calls_are_refused_and_change_nothing() {
     assert!(!two.is_null());
     assert_eq!(enter_init(two, 0.0, None), fmi3Status::fmi3Error);
     assert_eq!(inst(two).state(), State::Instantiated);
+    // fmi3FreeInstance does not free it (it would be gone for its fmi2* caller), and an FMI 3.0
+    // instance is not freed by fmi2FreeInstance.
+    ffi::free_instance::<M>(two);
+    assert_eq!(inst(two).state(), State::Instantiated);
+    take_log();
+    crate::ffi::free_instance::<M>(c);
+    assert!(crate::ffi::is_live_instance(c));
+    assert_eq!(
+        take_log(),
+        ["fmi2FreeInstance: refused, the instance was made by fmi3InstantiateCoSimulation; call the functions of that edition"]
+    );
     crate::ffi::free_instance::<M>(two);
+    assert!(!crate::ffi::is_live_instance(two));
     // After fmi3Terminate: no step, no set.
     assert_eq!(ffi::terminate::<M>(c), fmi3Status::fmi3OK);
     take_log();
