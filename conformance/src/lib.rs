@@ -37,6 +37,7 @@
 mod abi;
 mod abi3;
 mod api;
+mod calls3;
 mod fmu_state;
 mod inst;
 mod inst3;
@@ -49,6 +50,7 @@ mod witness;
 pub use abi::*;
 pub use abi3::*;
 pub use api::*;
+pub use calls3::*;
 pub use fmu_state::*;
 pub use inst::*;
 pub use inst3::*;

@@ -159,14 +159,6 @@ const FEATURE: &[&str] = &[
     "fmi3ActivateModelPartition",
 ];
 
-/// The functions without an instance, or that make one.
-const NO_INSTANCE: &[&str] = &[
-    "fmi3GetVersion",
-    "fmi3InstantiateModelExchange",
-    "fmi3InstantiateCoSimulation",
-    "fmi3InstantiateScheduledExecution",
-];
-
 fn column(r: Reach) -> S {
     match r {
         Reach::Instantiated => Instantiated,
@@ -225,7 +217,7 @@ struct Ctx {
 }
 
 /// Calls `func` on `inst` with valid arguments (empty arrays for the types and clocks the FMU
-/// has none of). `None`: the function returns no status.
+/// has none of, and for the functions of missing features). `None`: the function returns no status.
 fn call(inst: &mut Inst3, func: &str, ctx: &mut Ctx) -> Option<i32> {
     let f = inst.f();
     let md = inst.md();
@@ -236,7 +228,6 @@ fn call(inst: &mut Inst3, func: &str, ctx: &mut Ctx) -> Option<i32> {
             .map(|v| vec![v.vr])
             .unwrap_or_default()
     };
-    let (e, n) = (null::<u32>(), 0usize);
     unsafe {
         Some(match func {
             "fmi3SetDebugLogging" => (f.set_debug_logging)(c, 1, 0, null()),
@@ -263,38 +254,6 @@ fn call(inst: &mut Inst3, func: &str, ctx: &mut Ctx) -> Option<i32> {
                 let vr = vr_of(VarType::Boolean, true);
                 inst.set_boolean(&vr, &vec![0; vr.len()])
             }
-            "fmi3GetFloat32" => (f.get_float32)(c, e, n, null_mut(), 0),
-            "fmi3GetInt8" => (f.get_int8)(c, e, n, null_mut(), 0),
-            "fmi3GetUInt8" => (f.get_uint8)(c, e, n, null_mut(), 0),
-            "fmi3GetInt16" => (f.get_int16)(c, e, n, null_mut(), 0),
-            "fmi3GetUInt16" => (f.get_uint16)(c, e, n, null_mut(), 0),
-            "fmi3GetUInt32" => (f.get_uint32)(c, e, n, null_mut(), 0),
-            "fmi3GetInt64" => (f.get_int64)(c, e, n, null_mut(), 0),
-            "fmi3GetUInt64" => (f.get_uint64)(c, e, n, null_mut(), 0),
-            "fmi3GetString" => (f.get_string)(c, e, n, null_mut(), 0),
-            "fmi3GetBinary" => (f.get_binary)(c, e, n, null_mut(), null_mut(), 0),
-            "fmi3SetFloat32" => (f.set_float32)(c, e, n, null(), 0),
-            "fmi3SetInt8" => (f.set_int8)(c, e, n, null(), 0),
-            "fmi3SetUInt8" => (f.set_uint8)(c, e, n, null(), 0),
-            "fmi3SetInt16" => (f.set_int16)(c, e, n, null(), 0),
-            "fmi3SetUInt16" => (f.set_uint16)(c, e, n, null(), 0),
-            "fmi3SetUInt32" => (f.set_uint32)(c, e, n, null(), 0),
-            "fmi3SetInt64" => (f.set_int64)(c, e, n, null(), 0),
-            "fmi3SetUInt64" => (f.set_uint64)(c, e, n, null(), 0),
-            "fmi3SetString" => (f.set_string)(c, e, n, null(), 0),
-            "fmi3SetBinary" => (f.set_binary)(c, e, n, null(), null(), 0),
-            "fmi3GetClock" => (f.get_clock)(c, e, n, null_mut()),
-            "fmi3SetClock" => (f.set_clock)(c, e, n, null()),
-            "fmi3GetIntervalDecimal" => (f.get_interval_decimal)(c, e, n, null_mut(), null_mut()),
-            "fmi3GetIntervalFraction" => {
-                (f.get_interval_fraction)(c, e, n, null_mut(), null_mut(), null_mut())
-            }
-            "fmi3GetShiftDecimal" => (f.get_shift_decimal)(c, e, n, null_mut()),
-            "fmi3GetShiftFraction" => (f.get_shift_fraction)(c, e, n, null_mut(), null_mut()),
-            "fmi3SetIntervalDecimal" => (f.set_interval_decimal)(c, e, n, null()),
-            "fmi3SetIntervalFraction" => (f.set_interval_fraction)(c, e, n, null(), null()),
-            "fmi3SetShiftDecimal" => (f.set_shift_decimal)(c, e, n, null()),
-            "fmi3SetShiftFraction" => (f.set_shift_fraction)(c, e, n, null(), null()),
             "fmi3GetFMUState" => {
                 let (st, mut s) = inst.get_state();
                 if st == OK {
@@ -334,15 +293,6 @@ fn call(inst: &mut Inst3, func: &str, ctx: &mut Ctx) -> Option<i32> {
                 }
                 st
             }
-            "fmi3GetDirectionalDerivative" => {
-                (f.get_directional_derivative)(c, e, 0, e, 0, null(), 0, null_mut(), 0)
-            }
-            "fmi3GetAdjointDerivative" => {
-                (f.get_adjoint_derivative)(c, e, 0, e, 0, null(), 0, null_mut(), 0)
-            }
-            "fmi3GetOutputDerivatives" => {
-                (f.get_output_derivatives)(c, e, 0, null(), null_mut(), 0)
-            }
             "fmi3DoStep" => {
                 let t = inst.t;
                 let (st, o) = inst.step3(t, h);
@@ -359,58 +309,8 @@ fn call(inst: &mut Inst3, func: &str, ctx: &mut Ctx) -> Option<i32> {
                 }
                 st
             }
-            other => return feature_call(f, c, other),
-        })
-    }
-}
-
-/// The functions of [`FEATURE`], with harmless arguments (NULL outputs and empty arrays, which
-/// the FMU must refuse before touching them).
-fn feature_call(f: &Fns3, c: Instance3, func: &str) -> Option<i32> {
-    let (mut b, mut x, mut k) = ([0u8; 5], 0.0f64, 0usize);
-    let mut v = [0.0f64; 1];
-    unsafe {
-        Some(match func {
-            "fmi3EnterEventMode" => (f.enter_event_mode)(c),
-            "fmi3GetNumberOfVariableDependencies" => {
-                (f.get_number_of_variable_dependencies)(c, 0, &mut k)
-            }
-            "fmi3GetVariableDependencies" => (f.get_variable_dependencies)(
-                c,
-                0,
-                null_mut(),
-                null_mut(),
-                null_mut(),
-                null_mut(),
-                0,
-            ),
-            "fmi3EnterConfigurationMode" => (f.enter_configuration_mode)(c),
-            "fmi3ExitConfigurationMode" => (f.exit_configuration_mode)(c),
-            "fmi3EvaluateDiscreteStates" => (f.evaluate_discrete_states)(c),
-            "fmi3UpdateDiscreteStates" => {
-                let p = b.as_mut_ptr();
-                (f.update_discrete_states)(c, p, p.add(1), p.add(2), p.add(3), p.add(4), &mut x)
-            }
-            "fmi3EnterContinuousTimeMode" => (f.enter_continuous_time_mode)(c),
-            "fmi3CompletedIntegratorStep" => {
-                let p = b.as_mut_ptr();
-                (f.completed_integrator_step)(c, 1, p, p.add(1))
-            }
-            "fmi3SetTime" => (f.set_time)(c, 0.0),
-            "fmi3SetContinuousStates" => (f.set_continuous_states)(c, v.as_ptr(), 0),
-            "fmi3GetContinuousStateDerivatives" => {
-                (f.get_continuous_state_derivatives)(c, v.as_mut_ptr(), 0)
-            }
-            "fmi3GetEventIndicators" => (f.get_event_indicators)(c, v.as_mut_ptr(), 0),
-            "fmi3GetContinuousStates" => (f.get_continuous_states)(c, v.as_mut_ptr(), 0),
-            "fmi3GetNominalsOfContinuousStates" => {
-                (f.get_nominals_of_continuous_states)(c, v.as_mut_ptr(), 0)
-            }
-            "fmi3GetNumberOfEventIndicators" => (f.get_number_of_event_indicators)(c, &mut k),
-            "fmi3GetNumberOfContinuousStates" => (f.get_number_of_continuous_states)(c, &mut k),
-            "fmi3EnterStepMode" => (f.enter_step_mode)(c),
-            "fmi3ActivateModelPartition" => (f.activate_model_partition)(c, 0, 0.0),
-            other => panic!("no call for {other}"),
+            // Everything else with empty arrays (see call_harmless3).
+            other => return call_harmless3(f, c, other, inst.t, h, ctx.state),
         })
     }
 }
@@ -530,11 +430,7 @@ fn fmi3_state_matrix(id: &str) {
         return;
     }
     let fmu = fmu3(id);
-    let funcs: Vec<&str> = FUNCTIONS3
-        .iter()
-        .copied()
-        .filter(|f| !NO_INSTANCE.contains(f))
-        .collect();
+    let funcs: Vec<&str> = instance_functions3().collect();
     assert_eq!(
         funcs.len(),
         TABLE.len() + FEATURE.len(),
@@ -574,7 +470,7 @@ fn the_table_names_every_fmi3_function_once() {
     assert_eq!(FUNCTIONS3.len(), 75);
     let mut all: Vec<&str> = TABLE.iter().map(|(f, _)| *f).collect();
     all.extend(FEATURE);
-    all.extend(NO_INSTANCE);
+    all.extend(NO_INSTANCE3);
     all.sort();
     let mut want = FUNCTIONS3.to_vec();
     want.sort();
