@@ -12,7 +12,7 @@ use crate::types::*;
 use crate::vars::VarType;
 use crate::{Model, ValueRef};
 use std::cell::Cell;
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 use std::ffi::CStr;
 use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -33,14 +33,16 @@ pub use values::*;
 /// is refused instead of dereferenced.
 pub(crate) struct Registry {
     pub(crate) instances: RwLock<HashSet<usize>>,
-    pub(crate) states: Mutex<HashSet<usize>>,
+    /// Each live FMU state with the edition whose functions made it (FMU states stay in their
+    /// edition, as their serialized form does).
+    pub(crate) states: Mutex<HashMap<usize, Edition>>,
 }
 
 pub(crate) fn registry() -> &'static Registry {
     static R: OnceLock<Registry> = OnceLock::new();
     R.get_or_init(|| Registry {
         instances: RwLock::new(HashSet::new()),
-        states: Mutex::new(HashSet::new()),
+        states: Mutex::new(HashMap::new()),
     })
 }
 

@@ -4,23 +4,50 @@
 
 use super::*;
 
-pub(crate) fn register_state<M: Model>(snap: Snapshot<M>) -> fmi2FMUstate {
+pub(crate) fn register_state<M: Model>(snap: Snapshot<M>, edition: Edition) -> fmi2FMUstate {
     let p = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
     registry()
         .states
         .lock()
         .expect("registry")
-        .insert(p as usize);
+        .insert(p as usize, edition);
     p
 }
 
+/// The edition whose functions made the live FMU state `s`; `None` if `s` is NULL, freed or
+/// not an FMU state.
+fn state_edition(s: fmi2FMUstate) -> Option<Edition> {
+    if s.is_null() {
+        return None;
+    }
+    registry()
+        .states
+        .lock()
+        .ok()
+        .and_then(|r| r.get(&(s as usize)).copied())
+}
+
 pub(crate) fn state_is_live(s: fmi2FMUstate) -> bool {
-    !s.is_null()
-        && registry()
-            .states
-            .lock()
-            .map(|r| r.contains(&(s as usize)))
-            .unwrap_or(false)
+    state_edition(s).is_some()
+}
+
+/// Refuses a live FMU state made by the other edition's functions (an FMI 2.0 state given to
+/// `fmi3SetFMUState`, ...): its state machine and serialized form are that edition's.
+fn foreign_edition<M: Model>(
+    inst: &Instance<M>,
+    call: &str,
+    s: fmi2FMUstate,
+) -> crate::instance::CallResult {
+    match state_edition(s) {
+        Some(e) if e != inst.edition() => Err(inst.error(&format!(
+            "{call}: FMUstate was made by {}; FMU states stay in the edition that made them",
+            e.pick(
+                "the FMI 2.0 functions (fmi2GetFMUstate, fmi2DeSerializeFMUstate)",
+                "the FMI 3.0 functions (fmi3GetFMUState, fmi3DeserializeFMUState)"
+            )
+        ))),
+        _ => Ok(()),
+    }
 }
 
 /// # Safety
@@ -46,10 +73,13 @@ pub unsafe fn get_fmu_state<M: Model>(
                     "{call}: *FMUstate is neither NULL nor a live FMU state of this FMU"
                 ));
             }
+            if let Err(e) = foreign_edition(inst, call, existing) {
+                return e;
+            }
             // Overwrite the state in place, as the standard allows.
             *(existing as *mut Snapshot<M>) = snap;
         } else {
-            *state = register_state(snap);
+            *state = register_state(snap, edition);
         }
         fmi2Status::fmi2OK
     })
@@ -66,6 +96,9 @@ pub fn set_fmu_state<M: Model>(
             return inst.error(&format!(
                 "{call}: FMUstate is NULL, freed, or not an FMU state of this FMU"
             ));
+        }
+        if let Err(e) = foreign_edition(inst, call, state) {
+            return e;
         }
         // SAFETY: registered, so it is a live Box<Snapshot<M>>.
         let snap = unsafe { &*(state as *const Snapshot<M>) };
@@ -89,11 +122,14 @@ pub unsafe fn free_fmu_state<M: Model>(
             return fmi2Status::fmi2OK; // nothing to free
         }
         let p = *state;
+        if let Err(e) = foreign_edition(inst, call, p) {
+            return e;
+        }
         let removed = registry()
             .states
             .lock()
             .map(|mut r| {
-                let removed = r.remove(&(p as usize));
+                let removed = r.remove(&(p as usize)).is_some();
                 if r.is_empty() {
                     r.shrink_to_fit(); // as in free_instance
                 }
@@ -122,6 +158,7 @@ fn state_bytes<M: Model>(
             "{call}: FMUstate is NULL, freed, or not an FMU state of this FMU"
         )));
     }
+    foreign_edition(inst, call, state)?;
     // SAFETY: registered, so it is a live Box<Snapshot<M>>.
     let edition = inst.edition();
     let bytes = serialize_state(unsafe { &*(state as *const Snapshot<M>) }, edition);
@@ -213,7 +250,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
         };
         match deserialize_state::<M>(data, edition) {
             Ok(snap) => {
-                *state = register_state(snap);
+                *state = register_state(snap, edition);
                 fmi2Status::fmi2OK
             }
             Err(e) => inst.error(&format!("{call}: {e}")),

@@ -861,6 +861,38 @@ fn fmu_states_round_trip_and_stay_in_their_edition() {
         "{log:?}"
     );
     assert!(log[0].ends_with(" (FMI 3.0)"), "{log:?}");
+    // An FMU state made by the FMI 2.0 functions is refused by the FMI 3.0 ones (set, free,
+    // serialize, overwrite in place), and stays live for its own edition.
+    let snap = inst(c).get_fmu_state().unwrap();
+    let mut two = crate::ffi::register_state(snap, crate::instance::Edition::Fmi2);
+    assert_eq!(ffi::set_fmu_state::<M>(c, two), fmi3Status::fmi3Error);
+    assert_eq!(
+        unsafe { ffi::free_fmu_state::<M>(c, &mut two) },
+        fmi3Status::fmi3Error
+    );
+    assert!(!two.is_null());
+    assert_eq!(
+        unsafe { ffi::serialized_fmu_state_size::<M>(c, two, &mut size) },
+        fmi3Status::fmi3Error
+    );
+    assert_eq!(
+        unsafe { ffi::get_fmu_state::<M>(c, &mut two) },
+        fmi3Status::fmi3Error
+    );
+    let log = take_log();
+    assert_eq!(log.len(), 4, "{log:?}");
+    assert!(
+        log.iter().all(|m| m.ends_with("FMUstate was made by the FMI 2.0 functions (fmi2GetFMUstate, fmi2DeSerializeFMUstate); FMU states stay in the edition that made them")),
+        "{log:?}"
+    );
+    assert!(crate::ffi::state_is_live(two));
+    drop(unsafe { Box::from_raw(two as *mut crate::instance::Snapshot<M>) });
+    crate::ffi::registry()
+        .states
+        .lock()
+        .unwrap()
+        .remove(&(two as usize));
+    take_log();
     for (x, mut st) in [(c, s), (d, restored)] {
         assert_eq!(
             unsafe { ffi::free_fmu_state::<M>(x, &mut st) },
