@@ -28,9 +28,21 @@ pub trait Importer {
     fn free_state(&self, s: &mut FmuState) -> i32;
     /// The size, then the bytes (an empty buffer if the size was refused).
     fn serialize(&self, s: FmuState) -> (i32, Vec<u8>);
-    fn deserialize(&self, bytes: &[u8]) -> (i32, FmuState);
+    /// Deserializes `n` bytes at `p`.
+    ///
+    /// # Safety
+    /// `p` must point to `n` readable bytes (or be anything, if the FMU is to refuse it).
+    unsafe fn deserialize_raw(&self, p: *const u8, n: usize) -> (i32, FmuState);
+    fn deserialize(&self, bytes: &[u8]) -> (i32, FmuState) {
+        // SAFETY: a slice.
+        unsafe { self.deserialize_raw(bytes.as_ptr(), bytes.len()) }
+    }
+    /// The FMU state function that overwrites `*s` in place when it is not NULL.
+    fn get_state_into(&self, s: &mut FmuState) -> i32;
     /// The FMU's time as this importer tracks it (start time, plus every accepted step).
     fn t(&self) -> f64;
+    /// Sets the tracked time (after restoring an FMU state).
+    fn set_t(&mut self, t: f64);
     /// Into initialization mode with the default experiment (the start time, no tolerance,
     /// no stop time): FMI 2.0 `fmi2SetupExperiment` and `fmi2EnterInitializationMode`, FMI 3.0
     /// `fmi3EnterInitializationMode`. The first status that is not OK, else OK.
@@ -41,6 +53,17 @@ pub trait Importer {
     fn do_step(&mut self, t: f64, h: f64) -> i32;
     /// The state-machine state, in this edition's names, as the FMU sees it.
     fn machine_state(&self) -> Option<String>;
+
+    /// Steps from step `k0` to `k1` with the deterministic inputs; the outputs after each step.
+    fn run(&mut self, k0: usize, k1: usize) -> Vec<Vec<u64>> {
+        (k0..k1)
+            .map(|k| {
+                self.drive_inputs(k);
+                self.step_ok(self.md().step_size);
+                self.outputs_bits()
+            })
+            .collect()
+    }
 
     /// Enter and exit initialization; all must be OK.
     fn init(&mut self) -> &mut Self

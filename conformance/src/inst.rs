@@ -253,6 +253,9 @@ impl Importer for Inst {
     fn t(&self) -> f64 {
         self.t
     }
+    fn set_t(&mut self, t: f64) {
+        self.t = t;
+    }
     fn begin_init(&mut self) -> i32 {
         match self.setup(None) {
             OK => self.enter_init(),
@@ -310,7 +313,12 @@ impl Importer for Inst {
     fn serialize(&self, s: FmuState) -> (i32, Vec<u8>) {
         Inst::serialize(self, s)
     }
-    fn deserialize(&self, bytes: &[u8]) -> (i32, FmuState) {
-        Inst::deserialize(self, bytes)
+    unsafe fn deserialize_raw(&self, p: *const u8, n: usize) -> (i32, FmuState) {
+        let mut s: FmuState = std::ptr::null_mut();
+        let st = (self.f().deserialize_fmu_state)(self.c, p.cast(), n, &mut s);
+        (st, s)
+    }
+    fn get_state_into(&self, s: &mut FmuState) -> i32 {
+        unsafe { (self.f().get_fmu_state)(self.c, s) }
     }
 }

@@ -358,15 +358,19 @@ impl Importer for Inst3 {
         let st = unsafe { (self.f().serialize_fmu_state)(self.c, s, buf.as_mut_ptr(), n) };
         (st, buf)
     }
-    fn deserialize(&self, bytes: &[u8]) -> (i32, FmuState) {
+    unsafe fn deserialize_raw(&self, p: *const u8, n: usize) -> (i32, FmuState) {
         let mut s: FmuState = std::ptr::null_mut();
-        let st = unsafe {
-            (self.f().deserialize_fmu_state)(self.c, bytes.as_ptr(), bytes.len(), &mut s)
-        };
+        let st = (self.f().deserialize_fmu_state)(self.c, p, n, &mut s);
         (st, s)
+    }
+    fn get_state_into(&self, s: &mut FmuState) -> i32 {
+        unsafe { (self.f().get_fmu_state)(self.c, s) }
     }
     fn t(&self) -> f64 {
         self.t
+    }
+    fn set_t(&mut self, t: f64) {
+        self.t = t;
     }
     fn begin_init(&mut self) -> i32 {
         let start = self.fmu.md.start_time;

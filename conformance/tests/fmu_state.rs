@@ -10,31 +10,20 @@ use conformance::*;
 const T1: usize = 40;
 const T2: usize = 120;
 
-/// Steps `inst` from step `k0` to `k1` with the deterministic inputs; the outputs after each step.
-fn run(inst: &mut Inst, k0: usize, k1: usize) -> Vec<Vec<u64>> {
-    (k0..k1)
-        .map(|k| {
-            inst.drive_inputs(k);
-            inst.step_ok(inst.md().step_size);
-            inst.outputs_bits()
-        })
-        .collect()
-}
-
 #[test]
 fn get_set_state_replays_bit_identically() {
     for id in FMU_IDS {
         let fmu = fmu(id);
         let mut inst = Inst::new(fmu, "replay");
         inst.init();
-        run(&mut inst, 0, T1);
+        inst.run(0, T1);
         let (st, mut s) = inst.get_state();
         assert_eq!(st, OK);
         let t1 = inst.t;
-        let first = run(&mut inst, T1, T2);
+        let first = inst.run(T1, T2);
         assert_eq!(inst.set_state(s), OK, "{}", inst.log.text());
         inst.t = t1;
-        let second = run(&mut inst, T1, T2);
+        let second = inst.run(T1, T2);
         assert_eq!(first, second, "{id}: the replay from the FMU state differs");
         // And a third time, after fmi2GetFMUstate overwrote the state in place at t2 and back.
         let (st, s2) = {
@@ -57,13 +46,13 @@ fn serialized_state_continues_bit_identically_in_a_fresh_instance() {
         let fmu = fmu(id);
         let mut a = Inst::new(fmu, "source");
         a.init();
-        run(&mut a, 0, T1);
+        a.run(0, T1);
         let (st, mut s) = a.get_state();
         assert_eq!(st, OK);
         let (st, bytes) = a.serialize(s);
         assert_eq!(st, OK);
         let t1 = a.t;
-        let expected = run(&mut a, T1, T2);
+        let expected = a.run(T1, T2);
         // A fresh instance, only instantiated: deserialize, set, continue.
         let mut b = Inst::new(fmu, "fresh");
         let (st, mut s2) = b.deserialize(&bytes);
@@ -71,7 +60,7 @@ fn serialized_state_continues_bit_identically_in_a_fresh_instance() {
         assert_eq!(b.set_state(s2), OK, "{}", b.log.text());
         assert_eq!(b.machine_state().as_deref(), Some("StepComplete"));
         b.t = t1;
-        let got = run(&mut b, T1, T2);
+        let got = b.run(T1, T2);
         assert_eq!(
             expected, got,
             "{id}: continuation after deserialization differs"
@@ -85,89 +74,12 @@ fn serialized_state_continues_bit_identically_in_a_fresh_instance() {
     }
 }
 
-/// A read-only mapping whose last byte is followed by a PROT_NONE page.
-struct Guarded {
-    base: *mut u8,
-    len: usize,
-    data_pages: usize,
-}
-
-extern "C" {
-    fn mmap(addr: *mut u8, len: usize, prot: i32, flags: i32, fd: i32, off: i64) -> *mut u8;
-    fn mprotect(addr: *mut u8, len: usize, prot: i32) -> i32;
-    fn munmap(addr: *mut u8, len: usize) -> i32;
-}
-const PROT_NONE: i32 = 0;
-const PROT_READ: i32 = 1;
-const PROT_WRITE: i32 = 2;
-const MAP_PRIVATE: i32 = 2;
-const MAP_ANONYMOUS: i32 = 0x20;
-const PAGE: usize = 4096;
-
-impl Guarded {
-    fn new(max: usize) -> Guarded {
-        let data_pages = max.div_ceil(PAGE).max(1);
-        let len = (data_pages + 1) * PAGE;
-        let base = unsafe {
-            mmap(
-                std::ptr::null_mut(),
-                len,
-                PROT_READ | PROT_WRITE,
-                MAP_PRIVATE | MAP_ANONYMOUS,
-                -1,
-                0,
-            )
-        };
-        assert!(!base.is_null() && base as isize != -1, "mmap failed");
-        let rc = unsafe { mprotect(base.add(data_pages * PAGE), PAGE, PROT_NONE) };
-        assert_eq!(rc, 0);
-        Guarded {
-            base,
-            len,
-            data_pages,
-        }
-    }
-    /// Copies `bytes` so that they end right at the guard page; returns their address.
-    fn place(&self, bytes: &[u8]) -> *const u8 {
-        assert!(bytes.len() <= self.data_pages * PAGE);
-        unsafe {
-            let end = self.base.add(self.data_pages * PAGE);
-            let p = end.sub(bytes.len());
-            std::ptr::copy_nonoverlapping(bytes.as_ptr(), p, bytes.len());
-            p
-        }
-    }
-}
-
-impl Drop for Guarded {
-    fn drop(&mut self) {
-        unsafe { munmap(self.base, self.len) };
-    }
-}
-
-fn deserialize_guarded(inst: &Inst, g: &Guarded, bytes: &[u8]) -> (i32, FmuState) {
-    let p = g.place(bytes);
-    let mut s: FmuState = std::ptr::null_mut();
-    let st = unsafe { (inst.f().deserialize_fmu_state)(inst.c, p.cast(), bytes.len(), &mut s) };
-    (st, s)
-}
-
-struct XorShift(u64);
-impl XorShift {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-}
-
 #[test]
 fn bad_serialized_buffers_are_refused_without_reading_out_of_bounds() {
     let mut serialized = Vec::new();
     for id in FMU_IDS {
         let mut a = reach(fmu(id), "src", Reach::StepComplete);
-        run(&mut a, 1, 10);
+        a.run(1, 10);
         serialized.push(a.snapshot().unwrap());
     }
     for (i, id) in FMU_IDS.iter().enumerate() {

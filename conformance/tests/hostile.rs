@@ -1056,15 +1056,6 @@ fn double_free_fmu_state_and_foreign_states_are_refused() {
     });
 }
 
-trait GetInto {
-    fn get_state_into(&self, s: &mut FmuState) -> i32;
-}
-impl GetInto for Inst {
-    fn get_state_into(&self, s: &mut FmuState) -> i32 {
-        unsafe { (self.f().get_fmu_state)(self.c, s) }
-    }
-}
-
 #[test]
 fn unknown_log_category_and_status_kinds() {
     with_witness(4, |fmu, w| {
