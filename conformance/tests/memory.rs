@@ -1,5 +1,5 @@
 //! Part 5a: Many instances: instantiate / setup / initialize / step / free cycles must not grow the
-//! resident memory. This is the only test in its binary, so no other test's allocations disturb
+//! resident memory, in either edition (FMI 2.0, then FMI 3.0 through the same library). This is the only test in its binary, so no other test's allocations disturb
 //! the measurement.
 //!
 //! Tolerance: after a warm-up of 500 cycles (allocator arenas, the FMU's lazily built GUID and
@@ -8,23 +8,28 @@
 
 use conformance::*;
 
-fn cycle(fmu: &'static Fmu, k: usize, steps: usize) {
-    let mut inst = Inst::new(fmu, "cycle");
-    inst.init();
+fn cycle<F: Edition>(fmu: &'static F, k: usize, steps: usize) {
+    let mut inst = fmu.initialized("cycle");
+    let h = inst.md().step_size;
     for j in 0..steps {
         inst.drive_inputs(k + j);
-        inst.step_ok(fmu.md.step_size);
+        inst.step_ok(h);
     }
     // An FMU state too, allocated and freed each cycle.
     let (st, mut s) = inst.get_state();
     assert_eq!(st, OK);
     assert_eq!(inst.free_state(&mut s), OK);
     assert_eq!(inst.terminate(), OK);
-    inst.free();
+    drop(inst); // frees the instance
 }
 
-fn measure(id: &str, warmup: usize, cycles: usize, steps: usize) -> i64 {
-    let fmu = fmu(id);
+fn measure<F: Edition>(
+    fmu: &'static F,
+    id: &str,
+    warmup: usize,
+    cycles: usize,
+    steps: usize,
+) -> i64 {
     for k in 0..warmup {
         cycle(fmu, k, steps);
     }
@@ -36,7 +41,8 @@ fn measure(id: &str, warmup: usize, cycles: usize, steps: usize) -> i64 {
     let after = rss_bytes();
     let growth = after as i64 - before as i64;
     eprintln!(
-        "{id}: {cycles} cycles ({steps} steps each) in {:.2} s; RSS {:.2} MiB -> {:.2} MiB, growth {:+.1} KiB",
+        "{id} ({}): {cycles} cycles ({steps} steps each) in {:.2} s; RSS {:.2} MiB -> {:.2} MiB, growth {:+.1} KiB",
+        F::DO_STEP.get(..4).unwrap_or("?"),
         t0.elapsed().as_secs_f64(),
         before as f64 / 1048576.0,
         after as f64 / 1048576.0,
@@ -61,13 +67,17 @@ fn plan(id: &str) -> (usize, usize, usize) {
 #[test]
 fn ten_thousand_instance_cycles_do_not_grow_resident_memory() {
     const TOLERANCE: i64 = 2 * 1024 * 1024;
-    let growth: Vec<(&str, i64)> = FMU_IDS
+    let mut growth: Vec<(&str, i64)> = FMU_IDS
         .iter()
         .map(|id| {
             let (warmup, cycles, steps) = plan(id);
-            (*id, measure(id, warmup, cycles, steps))
+            (*id, measure(fmu(id), id, warmup, cycles, steps))
         })
         .collect();
+    for id in fmi3_ids() {
+        let (warmup, cycles, steps) = plan(id);
+        growth.push((id, measure(fmu3(id), id, warmup, cycles, steps)));
+    }
     for (id, g) in growth {
         assert!(
             g < TOLERANCE,
