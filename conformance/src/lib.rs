@@ -1,6 +1,7 @@
 //! Hostile-caller and conformance tests of the packaged FMUs.
 //!
-//! This crate is a tiny FMI 2.0 Co-Simulation *importer*: it `dlopen`s each packaged shared
+//! This crate is a tiny FMI 2.0 (and FMI 3.0, [below](#fmi-30)) Co-Simulation *importer*: it
+//! `dlopen`s each packaged shared
 //! library (`target/fmu/x86_64-unknown-linux-gnu/release/lib<id>.so`, the file that `./build.sh` copies into
 //! `dist/<id>.fmu` as `binaries/linux64/<id>.so`) with `libloading`, resolves all 34 `fmi2*`
 //! functions by name, reads the GUID, the DefaultExperiment and the variables from
@@ -9,6 +10,24 @@
 //!
 //! Every function returns the raw `int` status (not a Rust enum), so that a status outside
 //! `fmi2OK..=fmi2Fatal` would be seen instead of being undefined behaviour.
+//!
+//! ## FMI 3.0
+//!
+//! The same library exports the 75 `fmi3*` functions of `fmi3Functions.h`: [`fmu3`] loads them
+//! all ([`Fns3`], declared by hand from `fmi3FunctionTypes.h`) with the FMI 3.0 description
+//! `fmu-<id>/fmi3/modelDescription.xml` (the one `dist/fmi3/<id>.fmu` holds; read by the same
+//! master's reader: `instantiationToken` as the GUID, `time` as the independent variable), and
+//! [`Inst3`] drives an instance made by `fmi3InstantiateCoSimulation` (`resourcePath` a native
+//! path with a trailing separator; `fmi3Boolean` a one-byte C `bool`). FMI 3.0's `logMessage` has
+//! no instance name and no varargs: [`capture_log_message`] keeps each record under the name of
+//! the instance whose sink the `instanceEnvironment` is, with `##` turned back into `#`.
+//!
+//! What does not depend on the edition is written once: the [`Importer`] trait (values, FMU
+//! states, the life cycle) with the outputs as bit patterns, the test signal, snapshots and
+//! fingerprints on top, and the [`Edition`] trait of the loaded FMUs ([`Fmu`], [`Fmu3`]), over
+//! which [`Witness`], [`reach`], [`make_error`] and [`expect_refused`] are generic. The FMI 3.0
+//! tests are `tests/fmi3_*.rs`; an FMU whose FMI 3.0 edition cannot run yet is skipped with the
+//! reason ([`fmi3_skip`]: crash.fmu while its runtime refuses FMI 3.0's `resourcePath`).
 //!
 //! ## The logger
 //!
