@@ -207,6 +207,8 @@ pub trait Edition: Sync + 'static {
     type Inst: Importer<Fmu = Self>;
     /// `"fmi2DoStep"` or `"fmi3DoStep"`.
     const DO_STEP: &'static str;
+    /// `"fmi2ExitInitializationMode"` or `"fmi3ExitInitializationMode"`.
+    const EXIT_INIT: &'static str;
     /// A new instance named `name` (panics if instantiation fails); with `panic_in`, its model
     /// panics on purpose in that function (`FMI2CS_TEST_PANIC`).
     fn instance(&'static self, name: &str, panic_in: Option<&str>) -> Self::Inst;
@@ -223,6 +225,7 @@ pub trait Edition: Sync + 'static {
 impl Edition for Fmu {
     type Inst = Inst;
     const DO_STEP: &'static str = "fmi2DoStep";
+    const EXIT_INIT: &'static str = "fmi2ExitInitializationMode";
     fn instance(&'static self, name: &str, panic_in: Option<&str>) -> Inst {
         match panic_in {
             None => Inst::new(self, name),
@@ -237,6 +240,7 @@ impl Edition for Fmu {
 impl Edition for Fmu3 {
     type Inst = Inst3;
     const DO_STEP: &'static str = "fmi3DoStep";
+    const EXIT_INIT: &'static str = "fmi3ExitInitializationMode";
     fn instance(&'static self, name: &str, panic_in: Option<&str>) -> Inst3 {
         match panic_in {
             None => Inst3::new(self, name),

@@ -1,6 +1,6 @@
 //! FMU states of an instance, and reading and forging serialized states.
 
-use crate::{FmuState, Importer, Inst, ERROR, OK};
+use crate::{FmuState, Importer, Inst, LogSink, ERROR, OK};
 use std::ffi::c_char;
 
 impl Inst {
@@ -48,23 +48,12 @@ impl Inst {
         if let Some(s) = self.snapshot().and_then(|b| snapshot_state(&b)) {
             return Some(s);
         }
-        let saved = self.log.take();
-        let st = unsafe { (self.f().cancel_step)(self.c) };
-        let probe = self.log.take();
-        self.log
-            .records
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .extend(saved);
-        if st != ERROR {
-            return None;
-        }
-        let key = "illegal call sequence: fmi2CancelStep in state ";
-        probe.iter().find_map(|r| {
-            r.message
-                .find(key)
-                .map(|i| r.message[i + key.len()..].to_string())
-        })
+        probe_state(
+            &self.log,
+            || unsafe { (self.f().cancel_step)(self.c) },
+            "illegal call sequence: fmi2CancelStep in state ",
+            None,
+        )
     }
 }
 
@@ -72,6 +61,33 @@ impl Drop for Inst {
     fn drop(&mut self) {
         self.free();
     }
+}
+
+/// The state an instance is in, read from the refusal of a call that is refused in every state
+/// and names it: `call` must return fmi2Error/fmi3Error and log `key` followed by the state name
+/// (up to `end`, or the end of the message). The probe's record is dropped again.
+pub fn probe_state(
+    log: &LogSink,
+    call: impl FnOnce() -> i32,
+    key: &str,
+    end: Option<&str>,
+) -> Option<String> {
+    let saved = log.take();
+    let st = call();
+    let probe = log.take();
+    log.records
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .extend(saved);
+    if st != ERROR {
+        return None;
+    }
+    probe.iter().find_map(|r| {
+        let i = r.message.find(key)? + key.len();
+        let rest = &r.message[i..];
+        let j = end.map_or(Some(rest.len()), |e| rest.find(e))?;
+        Some(rest[..j].to_string())
+    })
 }
 
 /// The state name inside a serialized FMU state of fmi2cs.

@@ -250,24 +250,12 @@ impl Inst3 {
     /// refused in every state ("refused in state X: this FMU has no Event Mode"), naming it;
     /// the probe's record is dropped again.
     fn probe_state(&self) -> Option<String> {
-        let saved = self.log.take();
-        let st = unsafe { (self.f().enter_event_mode)(self.c) };
-        let probe = self.log.take();
-        self.log
-            .records
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .extend(saved);
-        if st != ERROR {
-            return None;
-        }
-        let key = "fmi3EnterEventMode: refused in state ";
-        probe.iter().find_map(|r| {
-            let i = r.message.find(key)? + key.len();
-            let rest = &r.message[i..];
-            let j = rest.find(": this FMU")?;
-            Some(rest[..j].to_string())
-        })
+        probe_state(
+            &self.log,
+            || unsafe { (self.f().enter_event_mode)(self.c) },
+            "fmi3EnterEventMode: refused in state ",
+            Some(": this FMU"),
+        )
     }
 }
 

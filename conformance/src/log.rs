@@ -76,6 +76,30 @@ impl LogSink {
     }
 }
 
+impl LogSink {
+    /// Keeps a record of the C strings `category` and `message` (with the escape `escaped`
+    /// turned back into `plain`). Never panics.
+    unsafe fn push(
+        &self,
+        instance: Vec<u8>,
+        status: i32,
+        category: *const c_char,
+        message: *const c_char,
+        escaped: &str,
+        plain: &str,
+    ) {
+        let rec = Record {
+            instance,
+            status,
+            category: String::from_utf8_lossy(&cstr_bytes(category)).into_owned(),
+            message: String::from_utf8_lossy(&cstr_bytes(message)).replace(escaped, plain),
+        };
+        if let Ok(mut r) = self.records.lock() {
+            r.push(rec);
+        }
+    }
+}
+
 unsafe fn cstr_bytes(p: *const c_char) -> Vec<u8> {
     if p.is_null() {
         b"(NULL)".to_vec()
@@ -96,15 +120,7 @@ pub unsafe extern "C" fn capture_logger(
         return;
     }
     let sink = &*(env as *const LogSink);
-    let rec = Record {
-        instance: cstr_bytes(instance),
-        status,
-        category: String::from_utf8_lossy(&cstr_bytes(category)).into_owned(),
-        message: String::from_utf8_lossy(&cstr_bytes(message)).replace("%%", "%"),
-    };
-    if let Ok(mut r) = sink.records.lock() {
-        r.push(rec);
-    }
+    sink.push(cstr_bytes(instance), status, category, message, "%%", "%");
 }
 
 /// The `logMessage` callback given to every FMI 3.0 instance (`instanceEnvironment` is its
@@ -120,13 +136,5 @@ pub unsafe extern "C" fn capture_log_message(
         return;
     }
     let sink = &*(env as *const LogSink);
-    let rec = Record {
-        instance: sink.owner.clone(),
-        status,
-        category: String::from_utf8_lossy(&cstr_bytes(category)).into_owned(),
-        message: String::from_utf8_lossy(&cstr_bytes(message)).replace("##", "#"),
-    };
-    if let Ok(mut r) = sink.records.lock() {
-        r.push(rec);
-    }
+    sink.push(sink.owner.clone(), status, category, message, "##", "#");
 }

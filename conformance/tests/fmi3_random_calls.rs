@@ -19,7 +19,7 @@
 
 use conformance::*;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
+use proptest::test_runner::TestCaseError;
 use std::ptr::{null, null_mut};
 
 const MAX_OPS: usize = 40;
@@ -69,26 +69,6 @@ enum Op {
         cat: u8,
     },
     FreeAndRenew,
-}
-
-fn value() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        3 => -10.0..10.0f64,
-        1 => Just(f64::NAN),
-        1 => Just(f64::INFINITY),
-        1 => Just(f64::NEG_INFINITY),
-        1 => Just(1e308),
-        1 => Just(5e-324),
-        1 => Just(-0.0),
-        1 => any::<f64>(),
-    ]
-}
-
-fn vrs(end: u32) -> impl Strategy<Value = Vec<u32>> {
-    prop::collection::vec(
-        prop_oneof![6 => 0..end + 1, 1 => end + 1..end + 4, 1 => Just(u32::MAX)],
-        0..4,
-    )
 }
 
 fn op(end: u32) -> impl Strategy<Value = Op> {
@@ -146,42 +126,19 @@ fn op(end: u32) -> impl Strategy<Value = Op> {
     ]
 }
 
-#[derive(Debug, Clone)]
-struct Case {
-    /// 0: no panic hook; 1: panic in fmi3DoStep; 2: panic in fmi3ExitInitializationMode.
-    hook: u8,
-    ops: Vec<Op>,
-}
-
-fn case(end: u32) -> impl Strategy<Value = Case> {
-    (
-        prop_oneof![8 => Just(0u8), 1 => Just(1u8), 1 => Just(2u8)],
-        prop::collection::vec(op(end), 1..MAX_OPS),
-    )
-        .prop_map(|(hook, ops)| Case { hook, ops })
-}
-
-fn new_instance(fmu: &'static Fmu3, hook: u8) -> Inst3 {
-    match hook {
-        1 => Inst3::with_panic(fmu, "fuzz", "fmi3DoStep"),
-        2 => Inst3::with_panic(fmu, "fuzz", "fmi3ExitInitializationMode"),
-        _ => Inst3::new(fmu, "fuzz"),
-    }
-}
-
-fn pick<T: Copy>(pool: &[T], i: usize) -> Option<T> {
-    (!pool.is_empty()).then(|| pool[i % pool.len()])
+fn case(end: u32) -> impl Strategy<Value = Case<Op>> {
+    cases(op(end), MAX_OPS)
 }
 
 /// Runs one case; returns the number of calls made.
 fn execute(
     fmu: &'static Fmu3,
     reference: &[Vec<u64>],
-    case: &Case,
+    case: &Case<Op>,
 ) -> Result<usize, TestCaseError> {
     let f = &fmu.f;
     let others: Vec<&str> = instance_functions3().collect();
-    let mut inst = new_instance(fmu, case.hook);
+    let mut inst = hooked(fmu, case.hook);
     let mut witness = Witness::new(fmu, "witness");
     // A source of FMI 2.0 FMU states (freed at the end by itself).
     let two = Inst::new(conformance::fmu(fmu.id), "fmi2");
@@ -260,18 +217,7 @@ fn execute(
                     st
                 }),
                 Op::Deserialize { src, mutation, pos } => {
-                    let mut b = pick(&(0..buffers.len()).collect::<Vec<_>>(), *src)
-                        .map(|j| buffers[j].clone())
-                        .unwrap_or_else(|| b"{\"format\":\"fmi2cs-fmu-state-2\"}".to_vec());
-                    match mutation {
-                        1 => b.truncate(pos % (b.len() + 1)),
-                        2 if !b.is_empty() => {
-                            let p = pos % b.len();
-                            b[p] ^= 1 << (pos % 8);
-                        }
-                        3 => b = (0..(pos % 300)).map(|k| (k * 31 + pos) as u8).collect(),
-                        _ => {}
-                    }
+                    let b = mutated(&buffers, *src, *mutation, *pos);
                     let (st, s) = inst.deserialize(&b);
                     if st == OK {
                         prop_assert!(!s.is_null());
@@ -322,7 +268,7 @@ fn execute(
                     });
                     prop_assert_eq!(stale, [Some(ERROR); 3], "a freed instance answered");
                     inst.forget();
-                    inst = new_instance(fmu, case.hook);
+                    inst = hooked(fmu, case.hook);
                     fatal = false;
                     cats = [true, true, true, false];
                     None
@@ -377,37 +323,21 @@ fn execute(
             witness.step();
         }
     }
-    for r in inst.log.records() {
-        prop_assert_eq!(&r.instance, &b"fuzz".to_vec());
-        prop_assert!(
-            [
-                "logStatusWarning",
-                "logStatusError",
-                "logStatusFatal",
-                "logCalls"
-            ]
-            .contains(&r.category.as_str()),
-            "{}",
-            r
-        );
-    }
-    // Free every FMU state still live (dangling ones are refused); each edition's by its own.
-    let janitor = Inst3::new(fmu, "janitor");
-    for mut s in states.into_iter().filter(|s| !states2.contains(s)) {
-        let st = janitor.free_state(&mut s);
-        prop_assert!(st == OK || st == ERROR);
-    }
-    for mut s in states2 {
+    // Each edition's FMU states are freed by an instance of that edition.
+    for mut s in states2.iter().copied() {
         prop_assert_eq!(two.free_state(&mut s), OK);
     }
-    prop_assert!(
-        witness.inst.log.records().is_empty(),
-        "the witness logged: {}",
-        witness.inst.log.text()
-    );
-    for (k, (a, b)) in witness.trace.iter().zip(reference).enumerate() {
-        prop_assert_eq!(a, b, "the witness differs at step {}", k);
-    }
+    let states = states
+        .into_iter()
+        .filter(|s| !states2.contains(s))
+        .collect();
+    after_case(
+        &inst,
+        &Inst3::new(fmu, "janitor"),
+        states,
+        &witness,
+        reference,
+    )?;
     Ok(calls)
 }
 
@@ -418,44 +348,11 @@ fn fmi3_random_call_sequences(id: &str) {
     }
     let fmu = fmu3(id);
     let reference = Witness::reference(fmu, MAX_OPS);
-    let budget = std::env::var("CONFORMANCE_FUZZ_SECONDS")
-        .ok()
-        .and_then(|s| s.parse::<f64>().ok());
-    let t0 = std::time::Instant::now();
-    let (mut cases, mut rounds) = (0u64, 0u64);
-    let calls = std::sync::atomic::AtomicUsize::new(0);
-    loop {
-        let config = Config {
-            cases: 200,
-            failure_persistence: None,
-            max_shrink_iters: 2000,
-            ..Config::default()
-        };
-        let mut runner = match budget {
-            None => {
-                TestRunner::new_with_rng(config, TestRng::deterministic_rng(RngAlgorithm::ChaCha))
-            }
-            Some(_) => TestRunner::new(config),
-        };
-        let result = runner.run(&case(fmu.md.vr_end()), |c| {
-            let n = execute(fmu, &reference, &c)?;
-            calls.fetch_add(n, std::sync::atomic::Ordering::Relaxed);
-            Ok(())
-        });
-        if let Err(e) = result {
-            panic!("{id}: {e}");
-        }
-        cases += 200;
-        rounds += 1;
-        match budget {
-            Some(b) if t0.elapsed().as_secs_f64() < b => continue,
-            _ => break,
-        }
-    }
-    eprintln!(
-        "{id}: {cases} random FMI 3.0 cases ({rounds} rounds), {} calls, {:.1} s",
-        calls.into_inner(),
-        t0.elapsed().as_secs_f64()
+    fuzz(
+        &format!("{id} (FMI 3.0)"),
+        200,
+        case(fmu.md.vr_end()),
+        |c| execute(fmu, &reference, &c),
     );
 }
 

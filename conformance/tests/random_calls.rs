@@ -18,7 +18,7 @@
 
 use conformance::*;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
+use proptest::test_runner::TestCaseError;
 use std::os::raw::c_char;
 use std::ptr::{null, null_mut};
 
@@ -76,27 +76,6 @@ enum Op {
     },
     /// Free the instance (twice), call through the freed pointer, instantiate a new one.
     FreeAndRenew,
-}
-
-fn value() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        3 => -10.0..10.0f64,
-        1 => Just(f64::NAN),
-        1 => Just(f64::INFINITY),
-        1 => Just(f64::NEG_INFINITY),
-        1 => Just(1e308),
-        1 => Just(-1e308),
-        1 => Just(5e-324),
-        1 => Just(-0.0),
-        1 => any::<f64>(),
-    ]
-}
-
-fn vrs(end: u32) -> impl Strategy<Value = Vec<u32>> {
-    prop::collection::vec(
-        prop_oneof![6 => 0..end, 1 => end..end + 4, 1 => Just(u32::MAX)],
-        0..4,
-    )
 }
 
 fn int() -> impl Strategy<Value = i32> {
@@ -165,37 +144,18 @@ fn op(end: u32) -> impl Strategy<Value = Op> {
     ]
 }
 
-#[derive(Debug, Clone)]
-struct Case {
-    /// 0: no panic hook; 1: panic in fmi2DoStep; 2: panic in fmi2ExitInitializationMode.
-    hook: u8,
-    ops: Vec<Op>,
-}
-
-fn case(end: u32) -> impl Strategy<Value = Case> {
-    (
-        prop_oneof![8 => Just(0u8), 1 => Just(1u8), 1 => Just(2u8)],
-        prop::collection::vec(op(end), 1..MAX_OPS),
-    )
-        .prop_map(|(hook, ops)| Case { hook, ops })
-}
-
-fn new_instance(fmu: &'static Fmu, hook: u8) -> Inst {
-    match hook {
-        1 => Inst::with_panic(fmu, "fuzz", "fmi2DoStep"),
-        2 => Inst::with_panic(fmu, "fuzz", "fmi2ExitInitializationMode"),
-        _ => Inst::new(fmu, "fuzz"),
-    }
-}
-
-fn pick<T: Copy>(pool: &[T], i: usize) -> Option<T> {
-    (!pool.is_empty()).then(|| pool[i % pool.len()])
+fn case(end: u32) -> impl Strategy<Value = Case<Op>> {
+    cases(op(end), MAX_OPS)
 }
 
 /// Runs one case; returns the statuses seen (for the statistics).
-fn execute(fmu: &'static Fmu, reference: &[Vec<u64>], case: &Case) -> Result<usize, TestCaseError> {
+fn execute(
+    fmu: &'static Fmu,
+    reference: &[Vec<u64>],
+    case: &Case<Op>,
+) -> Result<usize, TestCaseError> {
     let f = &fmu.f;
-    let mut inst = new_instance(fmu, case.hook);
+    let mut inst = hooked(fmu, case.hook);
     let mut witness = Witness::new(fmu, "witness");
     let mut fatal = false;
     let mut states: Vec<FmuState> = Vec::new();
@@ -287,18 +247,7 @@ fn execute(fmu: &'static Fmu, reference: &[Vec<u64>], case: &Case) -> Result<usi
                     st
                 }),
                 Op::Deserialize { src, mutation, pos } => {
-                    let mut b = pick(&(0..buffers.len()).collect::<Vec<_>>(), *src)
-                        .map(|j| buffers[j].clone())
-                        .unwrap_or_else(|| b"{\"format\":\"fmi2cs-fmu-state-2\"}".to_vec());
-                    match mutation {
-                        1 => b.truncate(pos % (b.len() + 1)),
-                        2 if !b.is_empty() => {
-                            let p = pos % b.len();
-                            b[p] ^= 1 << (pos % 8);
-                        }
-                        3 => b = (0..(pos % 300)).map(|k| (k * 31 + pos) as u8).collect(),
-                        _ => {}
-                    }
+                    let b = mutated(&buffers, *src, *mutation, *pos);
                     let (st, s) = inst.deserialize(&b);
                     if st == OK {
                         prop_assert!(!s.is_null());
@@ -374,7 +323,7 @@ fn execute(fmu: &'static Fmu, reference: &[Vec<u64>], case: &Case) -> Result<usi
                     });
                     prop_assert_eq!(stale, [ERROR; 3], "a freed instance answered");
                     inst.forget();
-                    inst = new_instance(fmu, case.hook);
+                    inst = hooked(fmu, case.hook);
                     fatal = false;
                     None
                 }
@@ -403,38 +352,15 @@ fn execute(fmu: &'static Fmu, reference: &[Vec<u64>], case: &Case) -> Result<usi
             witness.step();
         }
     }
-    // Log records name the instance and use the declared categories.
-    for r in inst.log.records() {
-        prop_assert_eq!(&r.instance, &b"fuzz".to_vec());
-        prop_assert!(
-            [
-                "logStatusWarning",
-                "logStatusError",
-                "logStatusFatal",
-                "logCalls"
-            ]
-            .contains(&r.category.as_str()),
-            "{}",
-            r
-        );
-    }
-    // Free every FMU state still live (dangling ones are refused; either way no crash).
-    // (A separate instance does it: the fuzzed one may be Fatal, and the reference must not log.)
-    let janitor = Inst::new(fmu, "janitor");
-    for mut s in states {
-        let st = janitor.free_state(&mut s);
-        prop_assert!(st == OK || st == ERROR);
-    }
-    let trace = witness.trace.clone();
-    let logged = witness.inst.log.text();
-    prop_assert!(
-        witness.inst.log.records().is_empty(),
-        "the reference instance logged: {}",
-        logged
-    );
-    for (k, (a, b)) in trace.iter().zip(reference).enumerate() {
-        prop_assert_eq!(a, b, "reference instance differs at step {}", k);
-    }
+    // (A separate instance frees the FMU states left: the fuzzed one may be Fatal, and the
+    // witness must not log.)
+    after_case(
+        &inst,
+        &Inst::new(fmu, "janitor"),
+        states,
+        &witness,
+        reference,
+    )?;
     Ok(calls)
 }
 
@@ -442,52 +368,12 @@ fn execute(fmu: &'static Fmu, reference: &[Vec<u64>], case: &Case) -> Result<usi
 fn random_call_sequences(id: &str) {
     let fmu = fmu(id);
     let reference = Witness::reference(fmu, MAX_OPS);
-    let budget = std::env::var("CONFORMANCE_FUZZ_SECONDS")
-        .ok()
-        .and_then(|s| s.parse::<f64>().ok());
-    let t0 = std::time::Instant::now();
-    let mut cases = 0u64;
-    let mut calls = std::sync::atomic::AtomicUsize::new(0);
-    let mut round = 0u64;
     // A system FMU's initialization loads the FMUs it holds, and with random parameters it may
     // run the initial-speed search (seconds): 20 cases a round instead of 200.
     let per_round: u32 = if SYSTEM_IDS.contains(&id) { 20 } else { 200 };
-    loop {
-        let config = Config {
-            cases: per_round,
-            failure_persistence: None,
-            max_shrink_iters: 2000,
-            ..Config::default()
-        };
-        // Fixed seed by default (reproducible); fresh random seeds in fuzz mode.
-        let mut runner = match budget {
-            None => {
-                TestRunner::new_with_rng(config, TestRng::deterministic_rng(RngAlgorithm::ChaCha))
-            }
-            Some(_) => TestRunner::new(config),
-        };
-        let counter = &calls;
-        let result = runner.run(&case(fmu.md.vr_end()), |c| {
-            let n = execute(fmu, &reference, &c)?;
-            counter.fetch_add(n, std::sync::atomic::Ordering::Relaxed);
-            Ok(())
-        });
-        if let Err(e) = result {
-            panic!("{id}: {e}");
-        }
-        cases += u64::from(per_round);
-        round += 1;
-        match budget {
-            Some(b) if t0.elapsed().as_secs_f64() < b => continue,
-            _ => break,
-        }
-    }
-    eprintln!(
-        "{id}: {cases} random cases ({} rounds), {} FMI calls, {:.1} s",
-        round,
-        calls.get_mut(),
-        t0.elapsed().as_secs_f64()
-    );
+    fuzz(id, per_round, case(fmu.md.vr_end()), |c| {
+        execute(fmu, &reference, &c)
+    });
 }
 
 per_fmu!(random_call_sequences);
