@@ -211,11 +211,6 @@ fn next_state(func: &str, before: Reach) -> Reach {
     }
 }
 
-struct Ctx {
-    state: FmuState,
-    bytes: Vec<u8>,
-}
-
 /// Calls `func` on `inst` with valid arguments (empty arrays for the types and clocks the FMU
 /// has none of, and for the functions of missing features). `None`: the function returns no status.
 fn call(inst: &mut Inst3, func: &str, ctx: &mut Ctx) -> Option<i32> {
@@ -319,22 +314,9 @@ fn call(inst: &mut Inst3, func: &str, ctx: &mut Ctx) -> Option<i32> {
 /// refusal (for the report).
 fn cell(fmu: &'static Fmu3, state: Reach, func: &str) -> String {
     let name = format!("{}-{}-{func}", fmu.id, state.name());
-    let helper = reach(fmu, "helper", Reach::StepComplete);
-    let mut inst = reach(fmu, &name, state);
-    let (st, s) = if state == Reach::Fatal {
-        helper.get_state()
-    } else {
-        inst.get_state()
-    };
-    assert_eq!(st, OK);
-    let bytes = inst
-        .snapshot()
-        .unwrap_or_else(|| helper.snapshot().unwrap());
-    let mut ctx = Ctx { state: s, bytes };
-    let before = inst.fingerprint();
-    inst.log.clear();
-    let st = call(&mut inst, func, &mut ctx);
-    let log = inst.log.records();
+    let mut cell = Cell::new(fmu, &name, state);
+    let st = call(&mut cell.inst, func, &mut cell.ctx);
+    let inst = &cell.inst;
     let ctxt = || {
         format!(
             "{}: {func} in {}: log:\n{}",
@@ -343,84 +325,37 @@ fn cell(fmu: &'static Fmu3, state: Reach, func: &str) -> String {
             inst.log.text()
         )
     };
-    let refused_changed_nothing = |inst: &Inst3| {
-        assert_eq!(
-            inst.fingerprint(),
-            before,
-            "the refused call changed the instance; {}",
-            ctxt()
-        );
-    };
-    let mut reported = String::new();
-    match st {
+    let reported = match st {
         None => {
             // fmi3FreeInstance: accepted in every state (in Fatal too, so that the memory is
             // released). Afterwards the pointer is unknown to the FMU: refused, no crash.
             let stale = exclusive(|| unsafe { (fmu.f.terminate)(inst.c) });
             assert_eq!(stale, ERROR, "{}", ctxt());
-            assert!(log.is_empty(), "{}", ctxt());
-        }
-        Some(st) if state == Reach::Fatal => {
-            assert_eq!(st, FATAL, "{}", ctxt());
-            let want = format!("{func}: refused, the instance is in state Fatal");
-            assert!(
-                log.iter().any(|r| r.status == FATAL
-                    && r.category == "logStatusFatal"
-                    && r.message.contains(&want)),
-                "{}",
-                ctxt()
-            );
-            reported = want;
-        }
-        Some(st) if FEATURE.contains(&func) => {
-            assert_eq!(st, ERROR, "{}", ctxt());
-            let want = format!("{func}: refused in state {}: ", state.name3());
-            let r = log
-                .iter()
-                .find(|r| r.message.contains(&want))
-                .unwrap_or_else(|| panic!("no '{want}' logged; {}", ctxt()));
-            assert_eq!((r.status, r.category.as_str()), (ERROR, "logStatusError"));
-            refused_changed_nothing(&inst);
-            reported = r.message.clone();
-        }
-        Some(st) if allowed(func, column(state)) => {
-            let (want, msg) = documented(func, fmu, state);
-            assert_eq!(st, want, "{} (expected {})", ctxt(), status_name3(want));
-            match msg {
-                None => assert!(
-                    log.iter().all(|r| r.status == OK),
-                    "an accepted call logged a problem: {}",
-                    ctxt()
-                ),
-                Some(m) => {
-                    assert!(log.iter().any(|r| r.message.contains(m)), "{}", ctxt());
-                    reported = m.to_string();
-                }
-            }
-            let after = inst.machine_state().expect("state after an accepted call");
-            assert_eq!(after, next_state(func, state).name3(), "{}", ctxt());
+            assert!(inst.log.records().is_empty(), "{}", ctxt());
+            String::new()
         }
         Some(st) => {
-            assert_eq!(st, ERROR, "{} (not allowed: expected fmi3Error)", ctxt());
-            let want = format!("illegal call sequence: {func} in state {}", state.name3());
-            let r = log
-                .iter()
-                .find(|r| r.message.contains(&want))
-                .unwrap_or_else(|| panic!("no '{want}' logged; {}", ctxt()));
-            assert_eq!((r.status, r.category.as_str()), (ERROR, "logStatusError"));
-            assert_eq!(r.instance, name.as_bytes());
-            refused_changed_nothing(&inst);
-            reported = r.message.clone();
+            let expect = if state == Reach::Fatal {
+                Expect::Fatal(format!("{func}: refused, the instance is in state Fatal"))
+            } else if FEATURE.contains(&func) {
+                Expect::Refused(format!("{func}: refused in state {}: ", state.name3()))
+            } else if allowed(func, column(state)) {
+                let (status, reason) = documented(func, fmu, state);
+                Expect::Allowed {
+                    status,
+                    reason,
+                    next: next_state(func, state).name3(),
+                }
+            } else {
+                Expect::Refused(format!(
+                    "illegal call sequence: {func} in state {}",
+                    state.name3()
+                ))
+            };
+            judge(inst, st, expect, &cell.before, &ctxt)
         }
-    }
-    if !ctx.state.is_null() {
-        assert_eq!(
-            helper.free_state(&mut ctx.state),
-            OK,
-            "{}",
-            helper.log.text()
-        );
-    }
+    };
+    cell.finish();
     reported
 }
 

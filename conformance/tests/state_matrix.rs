@@ -172,14 +172,6 @@ fn next_state(func: &str, before: Reach) -> Reach {
     }
 }
 
-/// Valid arguments for each call, prepared before the call.
-struct Ctx {
-    /// A live FMU state of this FMU (taken from this instance, or a helper for Fatal).
-    state: FmuState,
-    /// A valid serialized FMU state of this FMU.
-    bytes: Vec<u8>,
-}
-
 fn vr_of(md: &ModelDescription, ty: VarType, input_only: bool) -> Vec<Vr> {
     md.first(|v| v.ty == ty && (!input_only || v.is_input()))
         .map(|v| vec![v.vr])
@@ -345,32 +337,9 @@ fn call(inst: &mut Inst, func: &str, ctx: &mut Ctx) -> Option<i32> {
 /// message logged for a refusal (for the report).
 fn cell(fmu: &'static Fmu, state: Reach, func: &str) -> String {
     let name = format!("{}-{}-{func}", fmu.id, state.name());
-    // A helper instance provides a valid FMU state and serialization for the FMU-state calls.
-    let helper = reach(fmu, "helper", Reach::StepComplete);
-    let mut inst = reach(fmu, &name, state);
-    let (state_ptr, bytes) = if state == Reach::Fatal {
-        let (st, s) = helper.get_state();
-        assert_eq!(st, OK);
-        (s, helper.snapshot().unwrap())
-    } else {
-        let (st, s) = inst.get_state();
-        assert_eq!(st, OK);
-        // (A state holding NaN cannot be serialized: use the helper's buffer then.)
-        (
-            s,
-            inst.snapshot()
-                .unwrap_or_else(|| helper.snapshot().unwrap()),
-        )
-    };
-    let mut ctx = Ctx {
-        state: state_ptr,
-        bytes,
-    };
-    let before = inst.fingerprint();
-    inst.log.clear();
-    let col = column(state);
-    let st = call(&mut inst, func, &mut ctx);
-    let log = inst.log.records();
+    let mut cell = Cell::new(fmu, &name, state);
+    let st = call(&mut cell.inst, func, &mut cell.ctx);
+    let inst = &cell.inst;
     let ctxt = || {
         format!(
             "{}: {func} in {}: log:\n{}",
@@ -379,78 +348,39 @@ fn cell(fmu: &'static Fmu, state: Reach, func: &str) -> String {
             inst.log.text()
         )
     };
-    let mut reported = String::new();
-    match st {
-        None if func == "fmi2FreeInstance" => {
-            // Accepted (void). Afterwards the pointer is unknown to the FMU: refused, no crash.
-            // In Fatal the standard allows no call at all; fmi2cs still accepts fmi2FreeInstance
-            // so that the memory is released (documented in README) -- checked the same way.
-            let stale = exclusive(|| unsafe { (fmu.f.do_step)(inst.c, 0.0, 1e-3, 1) });
-            assert_eq!(stale, ERROR, "{}", ctxt());
-            assert!(log.is_empty(), "{}", ctxt());
-        }
-        None => assert!(log.is_empty(), "{}", ctxt()),
-        Some(st) if state == Reach::Fatal => {
-            assert_eq!(st, FATAL, "{}", ctxt());
-            let want = format!("{func}: refused, the instance is in state Fatal");
-            assert!(
-                log.iter().any(|r| r.status == FATAL
-                    && r.category == "logStatusFatal"
-                    && r.message.contains(&want)),
-                "{}",
-                ctxt()
-            );
-            reported = log.last().map(|r| r.message.clone()).unwrap_or_default();
-        }
-        Some(st) if allowed(func, col) => {
-            let (want, msg) = documented(func, fmu, state);
-            assert_eq!(st, want, "{} (expected {})", ctxt(), status_name(want));
-            match msg {
-                None => assert!(
-                    log.iter().all(|r| r.status == OK),
-                    "an accepted call logged a problem: {}",
-                    ctxt()
-                ),
-                Some(m) => {
-                    assert!(log.iter().any(|r| r.message.contains(m)), "{}", ctxt());
-                    reported = m.to_string();
-                }
+    let reported = match st {
+        None => {
+            assert!(inst.log.records().is_empty(), "{}", ctxt());
+            if func == "fmi2FreeInstance" {
+                // Accepted (void). Afterwards the pointer is unknown to the FMU: refused, no
+                // crash. In Fatal the standard allows no call at all; fmi2cs still accepts
+                // fmi2FreeInstance so that the memory is released (documented in README) --
+                // checked the same way.
+                let stale = exclusive(|| unsafe { (fmu.f.do_step)(inst.c, 0.0, 1e-3, 1) });
+                assert_eq!(stale, ERROR, "{}", ctxt());
             }
-            // The transition of the state machine.
-            let after = inst
-                .machine_state()
-                .expect("snapshot after an accepted call");
-            assert_eq!(after, next_state(func, state).name(), "{}", ctxt());
+            String::new()
         }
         Some(st) => {
-            assert_eq!(st, ERROR, "{} (not allowed: expected fmi2Error)", ctxt());
-            let want = format!("illegal call sequence: {func} in state {}", state.name());
-            let r = log
-                .iter()
-                .find(|r| r.message.contains(&want))
-                .unwrap_or_else(|| panic!("no '{want}' logged; {}", ctxt()));
-            assert_eq!((r.status, r.category.as_str()), (ERROR, "logStatusError"));
-            assert_eq!(r.instance, name.as_bytes());
-            // A refused call changes nothing.
-            assert_eq!(
-                inst.fingerprint(),
-                before,
-                "the refused call changed the instance; {}",
-                ctxt()
-            );
-            reported = r.message.clone();
+            let expect = if state == Reach::Fatal {
+                Expect::Fatal(format!("{func}: refused, the instance is in state Fatal"))
+            } else if allowed(func, column(state)) {
+                let (status, reason) = documented(func, fmu, state);
+                Expect::Allowed {
+                    status,
+                    reason,
+                    next: next_state(func, state).name(),
+                }
+            } else {
+                Expect::Refused(format!(
+                    "illegal call sequence: {func} in state {}",
+                    state.name()
+                ))
+            };
+            judge(inst, st, expect, &cell.before, &ctxt)
         }
-    }
-    // Free what is left of the FMU state (unless the call freed it, or Fatal refuses).
-    // (FMU states belong to the FMU, not to one instance: the helper can free them all.)
-    if !ctx.state.is_null() {
-        assert_eq!(
-            helper.free_state(&mut ctx.state),
-            OK,
-            "{}",
-            helper.log.text()
-        );
-    }
+    };
+    cell.finish();
     reported
 }
 
