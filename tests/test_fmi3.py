@@ -88,10 +88,12 @@ def test_same_variables_and_value_references_plus_time(fmu_id):
         assert (w.valueReference, w.causality, w.variability, w.initial) == \
             (v.valueReference, v.causality, v.variability, v.initial), v.name
         assert w.type == TYPES[v.type], v.name
-        assert (w.unit, w.min, w.max, w.start, w.description) == (v.unit, v.min, v.max, v.start, v.description), v.name
+        # FMI 3.0 gives the unit through a declared type named after it (as the Reference FMUs do).
+        unit3 = w.declaredType.unit if w.declaredType is not None else w.unit
+        assert (unit3, w.min, w.max, w.start, w.description) == (v.unit, v.min, v.max, v.start, v.description), v.name
     time = v3.pop("time")
     n = len(md2.modelVariables)
-    assert (time.causality, time.type, time.unit, time.valueReference) == ("independent", "Float64", "s", n)
+    assert (time.causality, time.type, time.declaredType.unit, time.valueReference) == ("independent", "Float64", "s", n)
     # A model that interpolates its inputs (canInterpolateInputs in FMI 2.0) takes each
     # continuous Real input's first derivative through one more input der(u), after time, whose
     # derivative attribute names u: what fmi2SetRealInputDerivatives sets in FMI 2.0.

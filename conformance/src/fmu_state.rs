@@ -1,6 +1,6 @@
 //! FMU states of an instance, and reading and forging serialized states.
 
-use crate::{FmuState, Inst, ERROR, OK};
+use crate::{FmuState, Importer, Inst, LogSink, ERROR, OK};
 use std::ffi::c_char;
 
 impl Inst {
@@ -40,38 +40,6 @@ impl Inst {
         (st, s)
     }
 
-    /// The instance's complete observable state as a serialized FMU state (get, serialize,
-    /// free); `None` if any of the three calls is refused (for example in Fatal).
-    pub fn snapshot(&self) -> Option<Vec<u8>> {
-        let (st, mut s) = self.get_state();
-        if st != OK {
-            return None;
-        }
-        let (st2, bytes) = self.serialize(s);
-        let st3 = self.free_state(&mut s);
-        (st2 == OK && st3 == OK).then_some(bytes)
-    }
-
-    /// Everything observable about the instance, to check that a refused call changed nothing:
-    /// the serialized FMU state, or (where it cannot be serialized) the state name and every
-    /// variable's value read back.
-    pub fn fingerprint(&self) -> Option<Vec<u8>> {
-        if let Some(b) = self.snapshot() {
-            return Some(b);
-        }
-        let (st, s) = self.get_state();
-        if st != OK {
-            return None;
-        }
-        let mut s = s;
-        self.free_state(&mut s);
-        let mut out = Vec::new();
-        for v in &self.md().vars {
-            out.extend_from_slice(&self.read_bits(v).1.to_le_bytes());
-        }
-        Some(out)
-    }
-
     /// The state-machine state recorded in the serialized FMU state (`"snapshot":{"state":..}`).
     /// Where the FMU state cannot be serialized (it holds NaN), the state is read from the
     /// refusal of fmi2CancelStep, which is never allowed in a synchronous FMU and names the
@@ -80,23 +48,12 @@ impl Inst {
         if let Some(s) = self.snapshot().and_then(|b| snapshot_state(&b)) {
             return Some(s);
         }
-        let saved = self.log.take();
-        let st = unsafe { (self.f().cancel_step)(self.c) };
-        let probe = self.log.take();
-        self.log
-            .records
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .extend(saved);
-        if st != ERROR {
-            return None;
-        }
-        let key = "illegal call sequence: fmi2CancelStep in state ";
-        probe.iter().find_map(|r| {
-            r.message
-                .find(key)
-                .map(|i| r.message[i + key.len()..].to_string())
-        })
+        probe_state(
+            &self.log,
+            || unsafe { (self.f().cancel_step)(self.c) },
+            "illegal call sequence: fmi2CancelStep in state ",
+            None,
+        )
     }
 }
 
@@ -104,6 +61,33 @@ impl Drop for Inst {
     fn drop(&mut self) {
         self.free();
     }
+}
+
+/// The state an instance is in, read from the refusal of a call that is refused in every state
+/// and names it: `call` must return fmi2Error/fmi3Error and log `key` followed by the state name
+/// (up to `end`, or the end of the message). The probe's record is dropped again.
+pub fn probe_state(
+    log: &LogSink,
+    call: impl FnOnce() -> i32,
+    key: &str,
+    end: Option<&str>,
+) -> Option<String> {
+    let saved = log.take();
+    let st = call();
+    let probe = log.take();
+    log.records
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .extend(saved);
+    if st != ERROR {
+        return None;
+    }
+    probe.iter().find_map(|r| {
+        let i = r.message.find(key)? + key.len();
+        let rest = &r.message[i..];
+        let j = end.map_or(Some(rest.len()), |e| rest.find(e))?;
+        Some(rest[..j].to_string())
+    })
 }
 
 /// The state name inside a serialized FMU state of fmi2cs.

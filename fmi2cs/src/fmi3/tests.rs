@@ -6,6 +6,7 @@
 //! modelDescription.
 
 use super::ffi;
+use super::instance::allowed;
 use super::types::*;
 use crate::instance::tests::TestModel;
 use crate::instance::{Instance, State};
@@ -277,7 +278,8 @@ const STATE_TABLE: &[(&str, &str)] = &[
     ("fmi3SetUInt64", "INS"),
     ("fmi3GetString", "NSTE"),
     ("fmi3SetBinary", "INS"),
-    ("fmi3GetClock", "NSTE"),
+    ("fmi3GetClock", ""),
+    ("fmi3SetIntervalDecimal", "N"),
     ("fmi3GetFMUState", "INSTE"),
     ("fmi3FreeFMUState", "INSTE"),
     ("fmi3GetOutputDerivatives", "STE"),
@@ -301,9 +303,21 @@ fn perform(c: fmi3Instance, call: &str) -> fmi3Status {
             "fmi3GetInt32" => get_i32(c, "count").0,
             "fmi3GetBoolean" => get_bool(c, "big").0,
             "fmi3SetFloat64" => set_f64(c, "u", 1.0),
-            "fmi3GetFloat32" | "fmi3GetString" | "fmi3GetClock" => {
+            "fmi3GetFloat32" | "fmi3GetString" => {
                 ffi::refuse_type::<M>(c, leak(call), "X", ffi::get_or_set(true), none.as_ptr(), 0)
             }
+            // As export.rs calls them: clocks only in Event Mode, intervals in initialization.
+            "fmi3GetClock" => {
+                ffi::refuse_type::<M>(c, leak(call), "X", allowed::CLOCK, none.as_ptr(), 0)
+            }
+            "fmi3SetIntervalDecimal" => ffi::refuse_type::<M>(
+                c,
+                leak(call),
+                "X",
+                allowed::CLOCK_INTERVAL,
+                none.as_ptr(),
+                0,
+            ),
             "fmi3SetUInt64" | "fmi3SetBinary" => {
                 ffi::refuse_type::<M>(c, leak(call), "X", ffi::get_or_set(false), none.as_ptr(), 0)
             }
@@ -706,7 +720,19 @@ fn hostile_calls_are_refused_and_change_nothing() {
     assert!(!two.is_null());
     assert_eq!(enter_init(two, 0.0, None), fmi3Status::fmi3Error);
     assert_eq!(inst(two).state(), State::Instantiated);
+    // fmi3FreeInstance does not free it (it would be gone for its fmi2* caller), and an FMI 3.0
+    // instance is not freed by fmi2FreeInstance.
+    ffi::free_instance::<M>(two);
+    assert_eq!(inst(two).state(), State::Instantiated);
+    take_log();
+    crate::ffi::free_instance::<M>(c);
+    assert!(crate::ffi::is_live_instance(c));
+    assert_eq!(
+        take_log(),
+        ["fmi2FreeInstance: refused, the instance was made by fmi3InstantiateCoSimulation; call the functions of that edition"]
+    );
     crate::ffi::free_instance::<M>(two);
+    assert!(!crate::ffi::is_live_instance(two));
     // After fmi3Terminate: no step, no set.
     assert_eq!(ffi::terminate::<M>(c), fmi3Status::fmi3OK);
     take_log();
@@ -866,6 +892,38 @@ fn fmu_states_round_trip_and_stay_in_their_edition() {
         "{log:?}"
     );
     assert!(log[0].ends_with(" (FMI 3.0)"), "{log:?}");
+    // An FMU state made by the FMI 2.0 functions is refused by the FMI 3.0 ones (set, free,
+    // serialize, overwrite in place), and stays live for its own edition.
+    let snap = inst(c).get_fmu_state().unwrap();
+    let mut two = crate::ffi::register_state(snap, crate::instance::Edition::Fmi2);
+    assert_eq!(ffi::set_fmu_state::<M>(c, two), fmi3Status::fmi3Error);
+    assert_eq!(
+        unsafe { ffi::free_fmu_state::<M>(c, &mut two) },
+        fmi3Status::fmi3Error
+    );
+    assert!(!two.is_null());
+    assert_eq!(
+        unsafe { ffi::serialized_fmu_state_size::<M>(c, two, &mut size) },
+        fmi3Status::fmi3Error
+    );
+    assert_eq!(
+        unsafe { ffi::get_fmu_state::<M>(c, &mut two) },
+        fmi3Status::fmi3Error
+    );
+    let log = take_log();
+    assert_eq!(log.len(), 4, "{log:?}");
+    assert!(
+        log.iter().all(|m| m.ends_with("FMUstate was made by the FMI 2.0 functions (fmi2GetFMUstate, fmi2DeSerializeFMUstate); FMU states stay in the edition that made them")),
+        "{log:?}"
+    );
+    assert!(crate::ffi::state_is_live(two));
+    drop(unsafe { Box::from_raw(two as *mut crate::instance::Snapshot<M>) });
+    crate::ffi::registry()
+        .states
+        .lock()
+        .unwrap()
+        .remove(&(two as usize));
+    take_log();
     for (x, mut st) in [(c, s), (d, restored)] {
         assert_eq!(
             unsafe { ffi::free_fmu_state::<M>(x, &mut st) },
@@ -909,9 +967,10 @@ fn the_fmi3_model_description_declares_the_same_variables() {
             v.name
         );
     }
-    assert!(x.contains(r#"<Float64 name="time" valueReference="6" description="Simulation time (the independent variable)" causality="independent" variability="continuous" unit="s"/>"#));
+    assert!(x.contains(r#"<Float64 name="time" valueReference="6" description="Simulation time (the independent variable)" causality="independent" variability="continuous" declaredType="s"/>"#));
     let der = x.lines().find(|l| l.contains("der(u)")).unwrap_or_default();
-    assert!(x.contains(r#"<Float64 name="der(u)" valueReference="7" description="First time derivative of u over the coming communication step (0: u is held); fmi2SetRealInputDerivatives of order 1 in the FMI 2.0 edition" causality="input" variability="continuous" unit="m/s" start="0" derivative="2"/>"#), "{der}");
+    assert!(x.contains(r#"<Float64 name="der(u)" valueReference="7" description="First time derivative of u over the coming communication step (0: u is held); fmi2SetRealInputDerivatives of order 1 in the FMI 2.0 edition" causality="input" variability="continuous" declaredType="m/s" start="0" derivative="2"/>"#), "{der}");
+    assert!(x.contains(r#"<Float64Type name="m/s" unit="m/s"/>"#));
     assert!(x.contains(r#"<Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>"#));
     assert!(x.contains(r#"<Int32 name="count" valueReference="1""#));
     assert!(x.contains(r#"<Boolean name="big" valueReference="4""#));

@@ -35,6 +35,7 @@ fn body(info: &ModelInfo, vars: &[Variable], ders: &[InputDerivative], token: &s
     all.push(TIME);
     all.extend(ders.iter().map(|d| d.var));
     unit_definitions(&mut x, &all);
+    type_definitions(&mut x, &all);
     log_categories(&mut x);
     default_experiment(&mut x, info);
     let _ = writeln!(x, "  <ModelVariables>");
@@ -81,9 +82,32 @@ fn element(ty: VarType) -> &'static str {
     }
 }
 
+/// `TypeDefinitions`: one `Float64Type` per unit, named after it, which the variables in that
+/// unit declare (`declaredType`) instead of a `unit` attribute of their own. Both are FMI 3.0;
+/// this is how the Reference FMUs give units, and some importers (rust-fmi's `fmi-sim` 0.7)
+/// read no `unit` on a variable element.
+fn type_definitions(x: &mut String, vars: &[Variable]) {
+    let mut used: Vec<&str> = vars
+        .iter()
+        .filter(|v| v.ty == VarType::Real)
+        .filter_map(|v| v.unit)
+        .collect();
+    used.sort_unstable();
+    used.dedup();
+    if used.is_empty() {
+        return;
+    }
+    let _ = writeln!(x, "  <TypeDefinitions>");
+    for u in used {
+        let _ = writeln!(x, r#"    <Float64Type name="{0}" unit="{0}"/>"#, escape(u));
+    }
+    let _ = writeln!(x, "  </TypeDefinitions>");
+}
+
 /// One variable element (after a comment with its value reference): name, value reference,
-/// description, causality, variability, initial, unit, range (not for Booleans), start, and
-/// `derivative` (the value reference it is the derivative of) for a `der(u)` input.
+/// description, causality, variability, initial, its unit's type (`declaredType`), range (not
+/// for Booleans), start, and `derivative` (the value reference it is the derivative of) for a
+/// `der(u)` input.
 fn variable(x: &mut String, vr: usize, v: &Variable, derivative_of: Option<crate::ValueRef>) {
     let _ = write!(
         x,
@@ -97,8 +121,8 @@ fn variable(x: &mut String, vr: usize, v: &Variable, derivative_of: Option<crate
     if let Some(i) = v.initial {
         let _ = write!(x, r#" initial="{}""#, i.as_str());
     }
-    if let Some(u) = v.unit {
-        let _ = write!(x, r#" unit="{}""#, escape(u));
+    if let (VarType::Real, Some(u)) = (v.ty, v.unit) {
+        let _ = write!(x, r#" declaredType="{}""#, escape(u));
     }
     if v.ty != VarType::Boolean {
         if let Some(m) = v.min {

@@ -160,9 +160,35 @@ fn child<'a, 'i>(parent: Node<'a, 'i>, name: &str) -> Result<Node<'a, 'i>, Strin
         .ok_or_else(|| format!("<{}> has no <{name}> element", parent.tag_name().name()))
 }
 
+/// The unit of each declared type with one, by the type's name.
+type Units = std::collections::HashMap<String, String>;
+
+/// The units of `<TypeDefinitions>`: FMI 2.0's `<SimpleType name><Real unit/>`, FMI 3.0's
+/// `<Float64Type name unit/>` (and `Float32Type`).
+fn declared_units(root: Node) -> Result<Units, String> {
+    let Some(defs) = optional_child(root, "TypeDefinitions")? else {
+        return Ok(Units::new());
+    };
+    let mut units = Units::new();
+    for t in defs.children().filter(|n| n.is_element()) {
+        let unit = match t.tag_name().name() {
+            "SimpleType" => t
+                .children()
+                .find(|n| n.has_tag_name("Real"))
+                .and_then(|r| r.attribute("unit")),
+            "Float64Type" | "Float32Type" => t.attribute("unit"),
+            _ => None,
+        };
+        if let Some(u) = unit {
+            units.insert(attr(t, "name")?.to_string(), u.to_string());
+        }
+    }
+    Ok(units)
+}
+
 impl Var {
     /// An FMI 2.0 `<ScalarVariable>` with its type element.
-    fn parse(sv: Node) -> Result<Var, String> {
+    fn parse(sv: Node, units: &Units) -> Result<Var, String> {
         let name = attr(sv, "name")?;
         let ctx = |e: String| format!("ScalarVariable \"{name}\": {e}");
         let allowed = || {
@@ -183,11 +209,11 @@ impl Var {
                     allowed()
                 ))
             })?;
-        Var::of(sv, te, ty, "continuous").map_err(ctx)
+        Var::of(sv, te, ty, "continuous", units).map_err(ctx)
     }
 
     /// An FMI 3.0 variable element (`<Float64>`, `<Int32>`, ...), which holds its attributes.
-    fn parse3(v: Node) -> Result<Var, String> {
+    fn parse3(v: Node, units: &Units) -> Result<Var, String> {
         let tag = v.tag_name().name();
         let name = attr(v, "name")?;
         let ctx = |e: String| format!("<{tag}> variable \"{name}\": {e}");
@@ -215,11 +241,12 @@ impl Var {
         } else {
             "discrete"
         };
-        Var::of(v, v, ty, variability).map_err(ctx)
+        Var::of(v, v, ty, variability, units).map_err(ctx)
     }
 
-    /// The variable of element `sv` whose values (start, unit, range) are on element `te`.
-    fn of(sv: Node, te: Node, ty: Ty, variability: &str) -> Result<Var, String> {
+    /// The variable of element `sv` whose values (start, unit, range) are on element `te`; a
+    /// Real without a `unit` of its own has its declared type's (`declaredType`, `units`).
+    fn of(sv: Node, te: Node, ty: Ty, variability: &str, units: &Units) -> Result<Var, String> {
         let vr_text = attr(sv, "valueReference")?;
         let vr = vr_text.trim().parse().map_err(|_| {
             format!(
@@ -247,7 +274,12 @@ impl Var {
                 .to_string(),
             start,
             unit: (ty == Ty::Real)
-                .then(|| te.attribute("unit").map(str::to_string))
+                .then(|| {
+                    te.attribute("unit").map(str::to_string).or_else(|| {
+                        te.attribute("declaredType")
+                            .and_then(|t| units.get(t).cloned())
+                    })
+                })
                 .flatten(),
             min: range("min")?,
             max: range("max")?,
@@ -307,6 +339,7 @@ impl ModelDescription {
             })
             .transpose()?;
         let version = attr(root, "fmiVersion")?;
+        let units = declared_units(root)?;
         let variables = child(root, "ModelVariables")?;
         match version.trim().split('.').next() {
             Some("2") => Ok(ModelDescription {
@@ -320,7 +353,7 @@ impl ModelDescription {
                 vars: variables
                     .children()
                     .filter(|n| n.has_tag_name("ScalarVariable"))
-                    .map(Var::parse)
+                    .map(|n| Var::parse(n, &units))
                     .collect::<Result<_, _>>()?,
             }),
             // FMI 3.0 Co-Simulation has no input derivatives (canInterpolateInputs is gone): an
@@ -337,7 +370,7 @@ impl ModelDescription {
                     vars: variables
                         .children()
                         .filter(|n| n.is_element() && !n.has_tag_name("Annotations"))
-                        .map(Var::parse3)
+                        .map(|n| Var::parse3(n, &units))
                         .collect::<Result<_, _>>()?,
                 };
                 md.can_interpolate_inputs = !md.input_derivatives().is_empty();

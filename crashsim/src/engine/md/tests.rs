@@ -181,3 +181,19 @@ fn fmi3_variables_the_master_cannot_drive_are_refused_naming_them() {
         assert!(e.contains(want), "{e:?} does not contain {want:?}");
     }
 }
+
+#[test]
+fn a_real_without_a_unit_of_its_own_has_its_declared_types() {
+    let fmi3 = FMI3
+        .replace("start='0.5' unit='m'", "start='0.5' declaredType='Length'")
+        .replace("<ModelVariables>", "<TypeDefinitions><Float64Type name='Length' quantity='Length' unit='m'/></TypeDefinitions><ModelVariables>");
+    let md = ModelDescription::parse(&fmi3).unwrap();
+    assert_eq!(md.vars[1].unit.as_deref(), Some("m"));
+    let fmi2 = ONE_LINE
+        .replace("unit='m' min='-5'", "declaredType='Length' min='-5'")
+        .replace("<DefaultExperiment", "<TypeDefinitions><SimpleType name='Length'><Real unit='m'/></SimpleType></TypeDefinitions><DefaultExperiment");
+    assert_ne!(fmi2, ONE_LINE);
+    let md = ModelDescription::parse(&fmi2).unwrap();
+    let x = md.vars.iter().find(|v| v.name == "x<1>").unwrap();
+    assert_eq!(x.unit.as_deref(), Some("m"));
+}
