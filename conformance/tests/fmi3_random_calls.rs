@@ -14,7 +14,7 @@
 //! - a witness instance of the same FMU, stepped after every call, stays bit-identical to an
 //!   undisturbed run and logs nothing.
 //!
-//! 200 cases per FMU by default; `CONFORMANCE_FUZZ_SECONDS=60` keeps generating cases with
+//! 200 cases per FMU by default (20 for a system FMU, crash.fmu); `CONFORMANCE_FUZZ_SECONDS=60` keeps generating cases with
 //! fresh seeds for that long per FMU.
 
 use conformance::*;
@@ -345,9 +345,12 @@ fn execute(
 fn fmi3_random_call_sequences(id: &str) {
     let fmu = fmu3(id);
     let reference = Witness::reference(fmu, MAX_OPS);
+    // A system FMU's steps run the initial-speed search (seconds): 20 cases a round instead of
+    // 200, as in the FMI 2.0 suite.
+    let per_round: u32 = if SYSTEM_IDS.contains(&id) { 20 } else { 200 };
     fuzz(
         &format!("{id} (FMI 3.0)"),
-        200,
+        per_round,
         case(fmu.md.vr_end()),
         |c| execute(fmu, &reference, &c),
     );
