@@ -37,10 +37,14 @@ pub unsafe fn call_harmless3(
     h: f64,
     s: FmuState,
 ) -> Option<i32> {
-    let (e, n) = (null::<u32>(), 0usize);
     let (mut b, mut x, mut k) = ([0u8; 5], 0.0f64, 0usize);
-    let mut v = [0.0f64; 1];
     let p = b.as_mut_ptr();
+    if let Some(st) = call_values3(f, c, func) {
+        return Some(st);
+    }
+    if let Some(st) = call_features3(f, c, func, t) {
+        return Some(st);
+    }
     Some(match func {
         "fmi3SetDebugLogging" => (f.set_debug_logging)(c, 1, 0, null()),
         "fmi3FreeInstance" => {
@@ -52,6 +56,38 @@ pub unsafe fn call_harmless3(
         "fmi3EnterEventMode" => (f.enter_event_mode)(c),
         "fmi3Terminate" => (f.terminate)(c),
         "fmi3Reset" => (f.reset)(c),
+        "fmi3GetFMUState" => {
+            let mut fresh: FmuState = null_mut();
+            let st = (f.get_fmu_state)(c, &mut fresh);
+            if !fresh.is_null() {
+                (f.free_fmu_state)(c, &mut fresh);
+            }
+            st
+        }
+        "fmi3SetFMUState" => (f.set_fmu_state)(c, s),
+        "fmi3FreeFMUState" => {
+            // A NULL FMU state: the standard says the call is then ignored.
+            let mut none: FmuState = null_mut();
+            (f.free_fmu_state)(c, &mut none)
+        }
+        "fmi3SerializedFMUStateSize" => (f.serialized_fmu_state_size)(c, s, &mut k),
+        "fmi3SerializeFMUState" => (f.serialize_fmu_state)(c, s, p, 0),
+        "fmi3DeserializeFMUState" => {
+            let mut out: FmuState = null_mut();
+            let st = (f.deserialize_fmu_state)(c, b"{}".as_ptr(), 2, &mut out);
+            assert!(out.is_null(), "{func}: a state from \"{{}}\"");
+            st
+        }
+        "fmi3EnterStepMode" => (f.enter_step_mode)(c),
+        "fmi3DoStep" => (f.do_step)(c, t, h, 1, p, p.add(1), p.add(2), &mut x),
+        _ => return None,
+    })
+}
+
+/// The get and set functions of every type, with empty arrays ([`call_harmless3`]).
+unsafe fn call_values3(f: &Fns3, c: Instance3, func: &str) -> Option<i32> {
+    let (e, n) = (null::<u32>(), 0usize);
+    Some(match func {
         "fmi3GetFloat32" => (f.get_float32)(c, e, n, null_mut(), 0),
         "fmi3GetFloat64" => (f.get_float64)(c, e, n, null_mut(), 0),
         "fmi3GetInt8" => (f.get_int8)(c, e, n, null_mut(), 0),
@@ -80,33 +116,24 @@ pub unsafe fn call_harmless3(
         "fmi3SetString" => (f.set_string)(c, e, n, null(), 0),
         "fmi3SetBinary" => (f.set_binary)(c, e, n, null(), null(), 0),
         "fmi3SetClock" => (f.set_clock)(c, e, n, null()),
+        _ => return None,
+    })
+}
+
+/// The functions of the features these FMUs do not have (clocks, Model Exchange, Event Mode's
+/// discrete states, configuration, dependencies, derivatives), with harmless arguments
+/// ([`call_harmless3`]).
+unsafe fn call_features3(f: &Fns3, c: Instance3, func: &str, t: f64) -> Option<i32> {
+    let (e, n) = (null::<u32>(), 0usize);
+    let (mut b, mut x, mut k) = ([0u8; 5], 0.0f64, 0usize);
+    let mut v = [0.0f64; 1];
+    let p = b.as_mut_ptr();
+    Some(match func {
         "fmi3GetNumberOfVariableDependencies" => {
             (f.get_number_of_variable_dependencies)(c, 0, &mut k)
         }
         "fmi3GetVariableDependencies" => {
             (f.get_variable_dependencies)(c, 0, null_mut(), null_mut(), null_mut(), null_mut(), 0)
-        }
-        "fmi3GetFMUState" => {
-            let mut fresh: FmuState = null_mut();
-            let st = (f.get_fmu_state)(c, &mut fresh);
-            if !fresh.is_null() {
-                (f.free_fmu_state)(c, &mut fresh);
-            }
-            st
-        }
-        "fmi3SetFMUState" => (f.set_fmu_state)(c, s),
-        "fmi3FreeFMUState" => {
-            // A NULL FMU state: the standard says the call is then ignored.
-            let mut none: FmuState = null_mut();
-            (f.free_fmu_state)(c, &mut none)
-        }
-        "fmi3SerializedFMUStateSize" => (f.serialized_fmu_state_size)(c, s, &mut k),
-        "fmi3SerializeFMUState" => (f.serialize_fmu_state)(c, s, p, 0),
-        "fmi3DeserializeFMUState" => {
-            let mut out: FmuState = null_mut();
-            let st = (f.deserialize_fmu_state)(c, b"{}".as_ptr(), 2, &mut out);
-            assert!(out.is_null(), "{func}: a state from \"{{}}\"");
-            st
         }
         "fmi3GetDirectionalDerivative" => {
             (f.get_directional_derivative)(c, e, 0, e, 0, null(), 0, null_mut(), 0)
@@ -144,9 +171,7 @@ pub unsafe fn call_harmless3(
         }
         "fmi3GetNumberOfEventIndicators" => (f.get_number_of_event_indicators)(c, &mut k),
         "fmi3GetNumberOfContinuousStates" => (f.get_number_of_continuous_states)(c, &mut k),
-        "fmi3EnterStepMode" => (f.enter_step_mode)(c),
         "fmi3GetOutputDerivatives" => (f.get_output_derivatives)(c, e, 0, null(), null_mut(), 0),
-        "fmi3DoStep" => (f.do_step)(c, t, h, 1, p, p.add(1), p.add(2), &mut x),
         "fmi3ActivateModelPartition" => (f.activate_model_partition)(c, 0, t),
         _ => return None,
     })
