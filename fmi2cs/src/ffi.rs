@@ -185,6 +185,22 @@ pub(crate) unsafe fn slice_mut<'a, T>(
     }
 }
 
+/// The `n` log category names at `categories` of a `SetDebugLogging` call (either edition:
+/// both pass an array of C strings), or the refusal of a NULL array or a NULL or non-UTF-8 name.
+pub(crate) unsafe fn category_names<'a>(
+    inst: &Instance<impl Model>,
+    call: &str,
+    categories: *const fmi2String,
+    n: usize,
+) -> Result<Vec<&'a str>, fmi2Status> {
+    slice(inst, call, "categories", categories, n)?
+        .iter()
+        .map(|&p| {
+            c_str(p).ok_or_else(|| inst.error(&format!("{call}: a category is NULL or not UTF-8")))
+        })
+        .collect()
+}
+
 pub(crate) unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
     if p.is_null() {
         None

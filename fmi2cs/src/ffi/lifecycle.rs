@@ -132,19 +132,10 @@ pub unsafe fn set_debug_logging<M: Model>(
     categories: *const fmi2String,
 ) -> fmi2Status {
     with_instance::<M>(c, "fmi2SetDebugLogging", |inst| {
-        let call = "fmi2SetDebugLogging";
-        let cats = match slice(inst, call, "categories", categories, n) {
-            Ok(s) => s,
-            Err(e) => return e,
-        };
-        let mut names = Vec::with_capacity(n);
-        for &p in cats {
-            match c_str(p) {
-                Some(s) => names.push(s),
-                None => return inst.error(&format!("{call}: a category is NULL or not UTF-8")),
-            }
+        match category_names(inst, "fmi2SetDebugLogging", categories, n) {
+            Ok(names) => status(inst.set_debug_logging(on != fmi2False, &names)),
+            Err(e) => e,
         }
-        status(inst.set_debug_logging(on != fmi2False, &names))
     })
 }
 

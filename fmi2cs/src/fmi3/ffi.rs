@@ -151,18 +151,10 @@ pub unsafe fn set_debug_logging<M: Model>(
 ) -> fmi3Status {
     let call = "fmi3SetDebugLogging";
     with3::<M>(c, call, |inst| {
-        let cats = match slice(inst, call, "categories", categories, n) {
-            Ok(s) => s,
-            Err(e) => return e,
-        };
-        let mut names = Vec::with_capacity(n);
-        for &p in cats {
-            match c_str(p) {
-                Some(s) => names.push(s),
-                None => return inst.error(&format!("{call}: a category is NULL or not UTF-8")),
-            }
+        match crate::ffi::category_names(inst, call, categories, n) {
+            Ok(names) => done(inst.set_debug_logging(on != fmi3False, &names)),
+            Err(e) => e,
         }
-        done(inst.set_debug_logging(on != fmi3False, &names))
     })
 }
 
